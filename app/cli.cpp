@@ -1,0 +1,191 @@
+#include "cli.h"
+
+#include <chrono>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "csv.h"
+#include "fdm/atmosphere.h"
+#include "fdm/file_error.h"
+#include "fdm/geodesy.h"
+#include "fdm/scenario.h"
+#include "fdm/vehicle_reader.h"
+
+namespace flightsim {
+namespace {
+
+constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+constexpr const char* kUsage =
+    "usage: flightsim <command> [arguments]\n"
+    "\n"
+    "commands:\n"
+    "  run SCENARIO.xml [--out FILE.csv]   run a scenario as fast as possible, write its trajectory\n"
+    "                                      (CSV, one row per output interval) and print a summary\n"
+    "  demo                                run the demo flight (a cannonball shot along the equator)\n"
+    "  atmosphere [--geopotential] ALT_M...  US Standard Atmosphere 1976 at the given altitudes\n"
+    "  geodetic LAT_DEG LON_DEG H_M        WGS-84 geodetic coordinates to ECEF\n"
+    "  ecef X_M Y_M Z_M                    ECEF to WGS-84 geodetic coordinates\n"
+    "\n"
+    "options:\n"
+    "  -h, --help                          print this help and exit\n"
+    "  --version                           print the version and exit\n";
+
+struct UsageError {
+  std::string message;
+};
+
+double parse_number(std::string_view s, const char* what) {
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(v))
+    throw UsageError{std::string(what) + ": expected a number, found '" + std::string(s) + "'"};
+  return v;
+}
+
+std::vector<double> parse_numbers(const std::vector<std::string_view>& args, const char* what) {
+  std::vector<double> v;
+  for (auto a : args) v.push_back(parse_number(a, what));
+  return v;
+}
+
+int cmd_atmosphere(std::vector<std::string_view> args, std::ostream& out) {
+  bool geopotential = false;
+  std::erase_if(args, [&](std::string_view a) { return a == "--geopotential" ? (geopotential = true) : false; });
+  if (args.empty()) throw UsageError{"atmosphere: expected at least one altitude in metres"};
+  const auto altitudes = parse_numbers(args, "atmosphere");
+  const fdm::Atmosphere atm;
+  write_csv_header(out, std::vector<std::string_view>{"altitude_m", "temperature_K", "pressure_Pa", "density_kg_m3",
+                                                      "speed_of_sound_mps", "dynamic_viscosity_Pa_s",
+                                                      "kinematic_viscosity_m2_s"});
+  for (double h : altitudes) {
+    const double z = geopotential ? fdm::Atmosphere::geometric_from_geopotential(h) : h;
+    if (z < fdm::Atmosphere::kMinAltitude_m || z > fdm::Atmosphere::kMaxGeometricAltitude_m)
+      throw UsageError{"atmosphere: altitude " + std::string(std::to_string(h)) +
+                       " m is outside the model (-5000 m to 86000 m geometric)"};
+    const auto s = geopotential ? atm.at_geopotential(h) : atm.at_geometric(h);
+    const double row[] = {h, s.temperature_K, s.pressure_Pa, s.density_kg_m3, s.speed_of_sound_mps,
+                          s.dynamic_viscosity_Pa_s, s.kinematic_viscosity_m2_s};
+    write_csv_row(out, row);
+  }
+  return 0;
+}
+
+int cmd_geodetic(const std::vector<std::string_view>& args, std::ostream& out) {
+  if (args.size() != 3) throw UsageError{"geodetic: expected LAT_DEG LON_DEG H_M"};
+  const auto v = parse_numbers(args, "geodetic");
+  if (std::abs(v[0]) > 90.0) throw UsageError{"geodetic: latitude must be within +-90 deg"};
+  const Eigen::Vector3d r = fdm::Ellipsoid::wgs84().to_ecef({v[0] / kDeg, v[1] / kDeg, v[2]});
+  write_csv_header(out, std::vector<std::string_view>{"x_m", "y_m", "z_m"});
+  write_csv_row(out, std::vector<double>{r.x(), r.y(), r.z()});
+  return 0;
+}
+
+int cmd_ecef(const std::vector<std::string_view>& args, std::ostream& out) {
+  if (args.size() != 3) throw UsageError{"ecef: expected X_M Y_M Z_M"};
+  const auto v = parse_numbers(args, "ecef");
+  const fdm::Geodetic g = fdm::Ellipsoid::wgs84().to_geodetic({v[0], v[1], v[2]});
+  write_csv_header(out, std::vector<std::string_view>{"latitude_deg", "longitude_deg", "altitude_m"});
+  write_csv_row(out, std::vector<double>{g.latitude_rad * kDeg, g.longitude_rad * kDeg, g.height_m});
+  return 0;
+}
+
+void print_summary(const fdm::Scenario& sc, const fdm::Simulation& sim, double wall_s, std::ostream& out) {
+  const fdm::TrajectoryPoint p = fdm::sample(sim);
+  out << "scenario   " << sc.name << "\n"
+      << "vehicle    " << sim.vehicle().name() << " (" << sim.vehicle().mass().mass_kg << " kg)\n"
+      << "earth      " << fdm::earth_kind_name(sc.earth) << "\n"
+      << "simulated  " << p.time_s << " s in " << sim.step_count() << " RK4 steps of " << sc.step_s << " s\n"
+      << "wall time  " << wall_s << " s (" << (wall_s > 0 ? p.time_s / wall_s : 0.0) << " x real time)\n"
+      << "final      lat " << p.latitude_deg << " deg, lon " << p.longitude_deg << " deg, alt " << p.altitude_m
+      << " m\n"
+      << "           v_ned " << p.vn_mps << " " << p.ve_mps << " " << p.vd_mps << " m/s, TAS " << p.tas_mps
+      << " m/s, Mach " << p.mach << "\n"
+      << "           roll " << p.roll_deg << " pitch " << p.pitch_deg << " heading " << p.heading_deg << " deg\n";
+}
+
+int run_file(const std::filesystem::path& scenario_file, const std::optional<std::filesystem::path>& csv_file,
+             std::ostream& out) {
+  const fdm::Scenario sc = fdm::load_scenario(scenario_file);
+  const auto vehicle = fdm::load_vehicle(sc.vehicle_file);
+  std::ofstream csv;
+  if (csv_file) {
+    // Written to a temporary name and renamed at the end: a failed run never clobbers a good file.
+    csv.open(csv_file->string() + ".part");
+    if (!csv) throw fdm::FileError(*csv_file, 0, "", "a writable file", "none");
+    write_csv_header(csv, fdm::kTrajectoryColumns);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const fdm::Simulation sim = fdm::run_scenario(sc, vehicle, [&](const fdm::TrajectoryPoint& p) {
+    if (csv_file) write_csv_row(csv, fdm::as_array(p));
+  });
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (csv_file) {
+    csv.close();
+    if (!csv) throw fdm::FileError(*csv_file, 0, "", "a complete write", "an I/O error");
+    std::filesystem::rename(csv_file->string() + ".part", *csv_file);
+  }
+  print_summary(sc, sim, wall_s, out);
+  return 0;
+}
+
+int cmd_run(const std::vector<std::string_view>& args, std::ostream& out) {
+  std::optional<std::filesystem::path> scenario, csv;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--out") {
+      if (i + 1 >= args.size()) throw UsageError{"run: --out needs a file name"};
+      csv = std::string(args[++i]);
+    } else if (!args[i].empty() && args[i][0] == '-') {
+      throw UsageError{"run: unknown option '" + std::string(args[i]) + "'"};
+    } else if (scenario) {
+      throw UsageError{"run: expected one scenario file, found a second: '" + std::string(args[i]) + "'"};
+    } else {
+      scenario = std::string(args[i]);
+    }
+  }
+  if (!scenario) throw UsageError{"run: expected a scenario file"};
+  return run_file(*scenario, csv, out);
+}
+
+int cmd_demo(const std::vector<std::string_view>& args, std::ostream& out) {
+  if (!args.empty()) throw UsageError{"demo: takes no arguments"};
+  const std::filesystem::path file = std::filesystem::path(FLIGHTSIM_DATA_DIR) / "scenarios" / "demo.xml";
+  out << "demo flight: " << file.string() << "\n";
+  return run_file(file, std::nullopt, out);
+}
+
+}  // namespace
+
+int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
+  std::vector<std::string_view> args(argv + 1, argv + argc);
+  try {
+    if (args.empty()) throw UsageError{"expected a command"};
+    const std::string_view cmd = args.front();
+    args.erase(args.begin());
+    if (cmd == "-h" || cmd == "--help") return out << kUsage, 0;
+    if (cmd == "--version") return out << "flightsim " << FLIGHTSIM_VERSION << "\n", 0;
+    if (cmd == "run") return cmd_run(args, out);
+    if (cmd == "demo") return cmd_demo(args, out);
+    if (cmd == "atmosphere") return cmd_atmosphere(args, out);
+    if (cmd == "geodetic") return cmd_geodetic(args, out);
+    if (cmd == "ecef") return cmd_ecef(args, out);
+    throw UsageError{"unknown command '" + std::string(cmd) + "'"};
+  } catch (const UsageError& e) {
+    err << "flightsim: " << e.message << "\n\n" << kUsage;
+    return 2;
+  } catch (const fdm::FileError& e) {
+    err << "flightsim: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    err << "flightsim: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace flightsim

@@ -1,0 +1,16 @@
+# Warnings and sanitizers for the project's own targets (never for third-party code).
+add_library(flightsim_options INTERFACE)
+target_compile_options(flightsim_options INTERFACE -Wall -Wextra -Werror -Wshadow -Wnon-virtual-dtor)
+
+if(FLIGHTSIM_SANITIZE)
+  list(JOIN FLIGHTSIM_SANITIZE "," _san)
+  target_compile_options(flightsim_options INTERFACE -fsanitize=${_san} -fno-omit-frame-pointer
+                         -fno-sanitize-recover=all)
+  target_link_options(flightsim_options INTERFACE -fsanitize=${_san})
+endif()
+
+# GCC 12's -Wrestrict fires on std::string operator+ with a literal at -O2/-O3 inside libstdc++
+# itself (GCC bug 105329, fixed in GCC 13): a false positive we cannot fix in our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(flightsim_options INTERFACE -Wno-restrict)
+endif()

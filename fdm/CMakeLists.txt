@@ -1,0 +1,6 @@
+# The flight dynamics library: standard library, Eigen and tinyxml2 only (no Qt, OSG or SDL).
+file(GLOB FDM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(fdm STATIC ${FDM_SOURCES})
+target_include_directories(fdm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(fdm PUBLIC Eigen3::Eigen PRIVATE tinyxml2::tinyxml2 flightsim_options)
+target_compile_definitions(fdm PUBLIC FLIGHTSIM_VERSION="${PROJECT_VERSION}")

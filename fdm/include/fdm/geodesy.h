@@ -1,0 +1,38 @@
+#pragma once
+// Geographic coordinates on an ellipsoid of revolution (spec 1.4.2), WGS-84 by default [1].
+#include <Eigen/Core>
+
+namespace fdm {
+
+struct Geodetic {
+  double latitude_rad = 0.0;   // geodetic latitude phi
+  double longitude_rad = 0.0;  // lambda, in (-pi, pi]
+  double height_m = 0.0;       // height above the ellipsoid along its normal
+};
+
+class Ellipsoid {
+ public:
+  /// a: equatorial radius [m]; flattening f = (a - b) / a (0 for a sphere).
+  Ellipsoid(double equatorial_radius_m, double flattening);
+  static Ellipsoid wgs84();  // a = 6378137 m, 1/f = 298.257223563 (NIMA TR-8350.2)
+
+  double equatorial_radius_m() const { return a_; }
+  double polar_radius_m() const { return b_; }
+  double eccentricity_squared() const { return e2_; }
+
+  /// Spec (1.5)-(1.9).
+  Eigen::Vector3d to_ecef(const Geodetic& g) const;
+  /// Zhu's closed form [4], spec (1.10)-(1.27). Exact (no iteration) everywhere except within
+  /// about 53 km of the Earth's centre, where Zhu's cubic degenerates; there it falls back to
+  /// a few Newton-like fixed-point iterations (Bowring), which no vehicle will ever need.
+  Geodetic to_geodetic(const Eigen::Vector3d& r_ecef_m) const;
+
+  /// Passive rotation T_ned_from_ecef at a geodetic latitude and longitude.
+  static Eigen::Matrix3d dcm_ned_from_ecef(double latitude_rad, double longitude_rad);
+
+ private:
+  Geodetic to_geodetic_near_centre(const Eigen::Vector3d& r) const;
+  double a_, b_, e2_, ep2_;
+};
+
+}  // namespace fdm

@@ -1,0 +1,46 @@
+#pragma once
+// Mass and inertia (spec 2.7): structural groups with their own inertia, point masses for the
+// variable masses, summed about the body-axis origin with Steiner's theorem (2.210).
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace fdm {
+
+/// A rigid part of the vehicle: its mass, its centre of mass in body axes and its inertia tensor
+/// about its own centre of mass in body-parallel axes (zero for a point mass).
+struct MassElement {
+  std::string name;
+  double mass_kg = 0.0;
+  Eigen::Vector3d cm_body_m = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia_cm_kgm2 = Eigen::Matrix3d::Zero();
+};
+
+/// Inertia tensor from its moments and products, with the sign convention of (2.20):
+/// off-diagonal terms are -Ixy, -Ixz, -Iyz.
+Eigen::Matrix3d inertia_tensor(double ixx, double iyy, double izz, double ixy, double ixz, double iyz);
+
+/// Steiner's theorem (2.210): the inertia of an element about the body origin.
+Eigen::Matrix3d inertia_about_origin(const MassElement& e);
+
+/// What the equations of motion need of the mass distribution, about the body-axis origin.
+struct MassProperties {
+  double mass_kg = 0.0;
+  Eigen::Vector3d first_moment_kgm = Eigen::Vector3d::Zero();  // S_b, (2.212)
+  Eigen::Matrix3d inertia_kgm2 = Eigen::Matrix3d::Zero();       // I_b about the origin, (2.211)
+  Eigen::Matrix<double, 6, 6> generalized_mass_inverse = Eigen::Matrix<double, 6, 6>::Zero();  // M^-1, (2.24)
+
+  Eigen::Vector3d cm_body_m() const { return first_moment_kgm / mass_kg; }  // (2.213)
+
+  /// Sums the elements (2.211, 2.212) and inverts the generalized mass matrix (2.24) once, so that
+  /// each derivative evaluation only multiplies (2.25). Throws std::invalid_argument if the total
+  /// mass is not positive or the inertia is not positive definite.
+  static MassProperties from_elements(const std::vector<MassElement>& elements);
+};
+
+/// The generalized mass matrix M of spec (2.24).
+Eigen::Matrix<double, 6, 6> generalized_mass_matrix(double mass_kg, const Eigen::Vector3d& first_moment_kgm,
+                                                    const Eigen::Matrix3d& inertia_kgm2);
+
+}  // namespace fdm

@@ -1,0 +1,40 @@
+#pragma once
+// A scenario: which vehicle, over which Earth, in which air, from which initial state, for how
+// long, with which step and output rate (docs/file-formats.md).
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <string_view>
+
+#include "fdm/environment.h"
+#include "fdm/simulation.h"
+#include "fdm/trajectory.h"
+
+namespace fdm {
+
+struct Scenario {
+  std::string name;
+  std::filesystem::path vehicle_file;  // resolved against the scenario file's folder
+  EarthKind earth = EarthKind::Wgs84Rotating;
+  double isa_offset_K = 0.0;
+  std::vector<WindProfile::Layer> wind_layers;
+  InitialConditions initial;
+  double duration_s = 0.0;
+  double step_s = 0.0;
+  double output_interval_s = 0.0;
+
+  std::uint64_t step_count() const;       // duration / step
+  std::uint64_t steps_per_output() const; // output interval / step
+  Environment environment() const;
+};
+
+Scenario load_scenario(const std::filesystem::path& file);
+Scenario parse_scenario(std::string_view xml, const std::filesystem::path& name);
+
+/// Runs a scenario as fast as possible on the calling thread, calling `out` at t = 0 and then
+/// every output interval. Returns the final simulation state.
+using SampleSink = std::function<void(const TrajectoryPoint&)>;
+Simulation run_scenario(const Scenario& s, std::shared_ptr<const Vehicle> vehicle, const SampleSink& out);
+
+}  // namespace fdm

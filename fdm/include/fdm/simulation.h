@@ -1,0 +1,59 @@
+#pragma once
+// One FDM instance: a vehicle in an environment, advanced by fixed-step RK4 (spec 2.3).
+// No globals: any number of instances may run in one process.
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "fdm/environment.h"
+#include "fdm/flight_conditions.h"
+#include "fdm/rigid_body.h"
+#include "fdm/rotations.h"
+#include "fdm/vehicle.h"
+
+namespace fdm {
+
+struct InitialConditions {
+  Geodetic position;
+  /// Either the velocity relative to the Earth in NED axes, or the true airspeed with angle of
+  /// attack and sideslip (the velocity then follows from the attitude and the wind).
+  Eigen::Vector3d vel_ned_mps = Eigen::Vector3d::Zero();
+  std::optional<double> airspeed_mps;
+  AeroAngles airspeed_angles;
+  EulerAngles attitude;                                      // relative to local NED
+  Eigen::Vector3d omega_body_rps = Eigen::Vector3d::Zero();  // relative to inertial space
+};
+
+/// The rigid-body state that the initial conditions describe.
+RigidBodyState initial_state(const InitialConditions& ic, const Environment& env);
+
+class Simulation {
+ public:
+  Simulation(std::shared_ptr<const Vehicle> vehicle, Environment env, InitialConditions ic, double step_s);
+
+  /// One RK4 step (2.32)-(2.36) of step_s seconds.
+  void step();
+  /// Back to the initial conditions at time zero.
+  void reset();
+
+  /// The derivative of the state: a pure function of (state, vehicle, environment).
+  RigidBodyDerivative derivative(const RigidBodyState& s) const;
+
+  double step_s() const { return step_s_; }
+  std::uint64_t step_count() const { return step_count_; }
+  double time_s() const { return static_cast<double>(step_count_) * step_s_; }
+  const RigidBodyState& state() const { return state_; }
+  FlightConditions conditions() const { return flight_conditions(state_, env_); }
+  const Environment& environment() const { return env_; }
+  const Vehicle& vehicle() const { return *vehicle_; }
+
+ private:
+  std::shared_ptr<const Vehicle> vehicle_;
+  Environment env_;
+  InitialConditions ic_;
+  double step_s_;
+  std::uint64_t step_count_ = 0;
+  RigidBodyState state_;
+};
+
+}  // namespace fdm

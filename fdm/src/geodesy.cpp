@@ -1,0 +1,76 @@
+#include "fdm/geodesy.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fdm {
+
+Ellipsoid::Ellipsoid(double a, double f)
+    : a_(a), b_(a * (1.0 - f)), e2_(f * (2.0 - f)), ep2_((a * a - b_ * b_) / (b_ * b_)) {}
+
+Ellipsoid Ellipsoid::wgs84() { return Ellipsoid(6378137.0, 1.0 / 298.257223563); }
+
+Eigen::Vector3d Ellipsoid::to_ecef(const Geodetic& g) const {
+  const double sl = std::sin(g.latitude_rad), cl = std::cos(g.latitude_rad);
+  const double chi = std::sqrt(1.0 - e2_ * sl * sl);  // (1.6)
+  const double n = a_ / chi;                            // prime vertical radius of curvature
+  return {(n + g.height_m) * cl * std::cos(g.longitude_rad),   // (1.7)
+          (n + g.height_m) * cl * std::sin(g.longitude_rad),   // (1.8)
+          (n * (1.0 - e2_) + g.height_m) * sl};                // (1.9)
+}
+
+Geodetic Ellipsoid::to_geodetic(const Eigen::Vector3d& p) const {
+  const double x = p.x(), y = p.y(), z = p.z();
+  const double r2 = x * x + y * y;
+  const double r = std::sqrt(r2);                                // (1.10)
+  const double E2 = a_ * a_ - b_ * b_;                           // (1.11)
+  const double F = 54.0 * b_ * b_ * z * z;                       // (1.13)
+  const double G = r2 + (1.0 - e2_) * z * z - e2_ * E2;          // (1.14)
+  if (G <= 0.0) return to_geodetic_near_centre(p);
+  const double C = e2_ * e2_ * F * r2 / (G * G * G);             // (1.15)
+  const double S = std::cbrt(1.0 + C + std::sqrt(C * C + 2.0 * C));  // (1.16)
+  const double P0 = S + 1.0 / S + 1.0;                           // (1.17)
+  const double P = F / (3.0 * P0 * P0 * G * G);                  // (1.18)
+  const double Q = std::sqrt(1.0 + 2.0 * e2_ * e2_ * P);         // (1.19)
+  const double r0_sq = 0.5 * a_ * a_ * (1.0 + 1.0 / Q) - P * (1.0 - e2_) * z * z / (Q * (1.0 + Q)) -
+                       0.5 * P * r2;
+  const double r0 = -(P * e2_ * r) / (1.0 + Q) + std::sqrt(std::max(r0_sq, 0.0));  // (1.20)
+  const double U0 = r - e2_ * r0;                                // (1.21)
+  const double U = std::hypot(U0, z);                            // (1.22)
+  const double V = std::sqrt(U0 * U0 + (1.0 - e2_) * z * z);     // (1.23)
+  const double Z0 = b_ * b_ * z / (a_ * V);                      // (1.24)
+  Geodetic g;
+  g.height_m = U * (1.0 - b_ * b_ / (a_ * V));                   // (1.25)
+  g.latitude_rad = std::atan2(z + ep2_ * Z0, r);                 // (1.26), atan2 so the poles work
+  g.longitude_rad = std::atan2(y, x);                            // (1.27), atan2 for all quadrants
+  return g;
+}
+
+Geodetic Ellipsoid::to_geodetic_near_centre(const Eigen::Vector3d& p) const {
+  // Only reachable within ~53 km of the centre (G <= 0). Fixed-point iteration on latitude.
+  const double r = std::hypot(p.x(), p.y());
+  Geodetic g;
+  g.longitude_rad = std::atan2(p.y(), p.x());
+  double lat = std::atan2(p.z(), r * (1.0 - e2_));
+  for (int i = 0; i < 8; ++i) {
+    const double n = a_ / std::sqrt(1.0 - e2_ * std::sin(lat) * std::sin(lat));
+    lat = std::atan2(p.z() + e2_ * n * std::sin(lat), r);
+  }
+  const double sl = std::sin(lat), cl = std::cos(lat);
+  const double n = a_ / std::sqrt(1.0 - e2_ * sl * sl);
+  g.latitude_rad = lat;
+  g.height_m = r * cl + p.z() * sl - n * (1.0 - e2_ * sl * sl);
+  return g;
+}
+
+Eigen::Matrix3d Ellipsoid::dcm_ned_from_ecef(double lat, double lon) {
+  const double sl = std::sin(lat), cl = std::cos(lat);
+  const double so = std::sin(lon), co = std::cos(lon);
+  Eigen::Matrix3d T;
+  T << -sl * co, -sl * so, cl,
+       -so, co, 0.0,
+       -cl * co, -cl * so, -sl;
+  return T;
+}
+
+}  // namespace fdm

@@ -1,0 +1,48 @@
+#include "fdm/mass.h"
+
+#include <stdexcept>
+
+#include <Eigen/Cholesky>
+
+#include "fdm/rotations.h"
+
+namespace fdm {
+
+Eigen::Matrix3d inertia_tensor(double ixx, double iyy, double izz, double ixy, double ixz, double iyz) {
+  Eigen::Matrix3d i;
+  i << ixx, -ixy, -ixz, -ixy, iyy, -iyz, -ixz, -iyz, izz;
+  return i;
+}
+
+Eigen::Matrix3d inertia_about_origin(const MassElement& e) {
+  const Eigen::Vector3d& r = e.cm_body_m;
+  // (2.210): I0 + m [ (y^2+z^2) -xy -xz ; -yx (x^2+z^2) -yz ; -zx -zy (x^2+y^2) ] = I0 - m [r]x^2
+  return e.inertia_cm_kgm2 - e.mass_kg * skew(r) * skew(r);
+}
+
+Eigen::Matrix<double, 6, 6> generalized_mass_matrix(double m, const Eigen::Vector3d& s, const Eigen::Matrix3d& i) {
+  Eigen::Matrix<double, 6, 6> M;
+  M.topLeftCorner<3, 3>() = m * Eigen::Matrix3d::Identity();
+  M.topRightCorner<3, 3>() = -skew(s);    // rows 1-3 of (2.24): omega_dot x S = -[S]x omega_dot
+  M.bottomLeftCorner<3, 3>() = skew(s);   // rows 4-6: S x V_dot
+  M.bottomRightCorner<3, 3>() = i;
+  return M;
+}
+
+MassProperties MassProperties::from_elements(const std::vector<MassElement>& elements) {
+  MassProperties p;
+  for (const auto& e : elements) {
+    p.mass_kg += e.mass_kg;
+    p.first_moment_kgm += e.mass_kg * e.cm_body_m;
+    p.inertia_kgm2 += inertia_about_origin(e);
+  }
+  if (!(p.mass_kg > 0.0)) throw std::invalid_argument("the total mass must be positive");
+  const Eigen::Matrix<double, 6, 6> M = generalized_mass_matrix(p.mass_kg, p.first_moment_kgm, p.inertia_kgm2);
+  const Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt(M);  // M is symmetric positive definite
+  if (llt.info() != Eigen::Success)
+    throw std::invalid_argument("the inertia tensor about the body origin is not positive definite");
+  p.generalized_mass_inverse = llt.solve(Eigen::Matrix<double, 6, 6>::Identity());
+  return p;
+}
+
+}  // namespace fdm

@@ -1,0 +1,145 @@
+#include "fdm/scenario.h"
+
+#include <cmath>
+
+#include "fdm/vehicle_reader.h"
+#include "xml_document.h"
+
+namespace fdm {
+namespace {
+
+// Ratio of two durations that must be a whole number: within 1e-9 of an integer.
+std::optional<std::uint64_t> whole_ratio(double num, double den) {
+  const double r = num / den;
+  const double n = std::round(r);
+  if (!(n >= 1.0) || std::abs(r - n) > 1e-9 * n || n > 1e15) return std::nullopt;
+  return static_cast<std::uint64_t>(n);
+}
+
+void read_environment(const XmlDocument& doc, const XmlElement& e, Scenario& s) {
+  doc.allow_only(e, {"isa_offset", "wind"});
+  s.isa_offset_K = doc.optional_child_number(e, "isa_offset", Quantity::TemperatureDifference).value_or(0.0);
+  if (std::abs(s.isa_offset_K) > 100.0)
+    doc.fail(doc.child(e, "isa_offset"), "an ISA offset within +-100 K", std::to_string(s.isa_offset_K) + " K");
+  if (const XmlElement* w = doc.optional_child(e, "wind")) {
+    doc.allow_only(*w, {"layer"});
+    for (const XmlElement* l : doc.children(*w, "layer")) {
+      doc.allow_only(*l, {"altitude", "velocity_ned"});
+      const double h = doc.child_number(*l, "altitude", Quantity::Length);
+      if (!s.wind_layers.empty() && !(h > s.wind_layers.back().altitude_m))
+        doc.fail(*l, "a layer above the previous one", "altitude " + std::to_string(h) + " m");
+      s.wind_layers.push_back({h, doc.vector3(doc.child(*l, "velocity_ned"), Quantity::Velocity)});
+    }
+    if (s.wind_layers.empty()) doc.fail(*w, "at least one <layer>", "none");
+  }
+}
+
+void read_initial_state(const XmlDocument& doc, const XmlElement& e, InitialConditions& ic) {
+  doc.allow_only(e, {"latitude", "longitude", "altitude", "velocity_ned", "airspeed", "alpha", "beta", "attitude",
+                     "body_rates"});
+  constexpr double half_pi = 1.5707963267948966;
+  ic.position.latitude_rad = doc.child_number(e, "latitude", Quantity::Angle);
+  if (std::abs(ic.position.latitude_rad) > half_pi)
+    doc.fail(doc.child(e, "latitude"), "a latitude within +-90 deg", std::to_string(ic.position.latitude_rad) + " rad");
+  ic.position.longitude_rad = doc.child_number(e, "longitude", Quantity::Angle);
+  ic.position.height_m = doc.child_number(e, "altitude", Quantity::Length);
+  if (ic.position.height_m < -1.0e4 || ic.position.height_m > 1.0e6)
+    doc.fail(doc.child(e, "altitude"), "an altitude between -10 km and 1000 km", std::to_string(ic.position.height_m) + " m");
+
+  const XmlElement* ned = doc.optional_child(e, "velocity_ned");
+  const XmlElement* tas = doc.optional_child(e, "airspeed");
+  if ((ned != nullptr) == (tas != nullptr))
+    doc.fail(e, "exactly one of <velocity_ned> and <airspeed>", ned ? "both" : "neither");
+  if (ned) {
+    ic.vel_ned_mps = doc.vector3(*ned, Quantity::Velocity);
+    if (doc.optional_child(e, "alpha") || doc.optional_child(e, "beta"))
+      doc.fail(e, "<alpha> and <beta> only with <airspeed>", "them with <velocity_ned>");
+  } else {
+    ic.airspeed_mps = doc.number(*tas, Quantity::Velocity);
+    if (*ic.airspeed_mps < 0.0) doc.fail(*tas, "a non-negative airspeed", "a negative one");
+    ic.airspeed_angles.alpha_rad = doc.optional_child_number(e, "alpha", Quantity::Angle).value_or(0.0);
+    ic.airspeed_angles.beta_rad = doc.optional_child_number(e, "beta", Quantity::Angle).value_or(0.0);
+  }
+
+  const XmlElement& att = doc.child(e, "attitude");
+  doc.allow_only(att, {"roll", "pitch", "heading"});
+  ic.attitude.roll_rad = doc.child_number(att, "roll", Quantity::Angle);
+  ic.attitude.pitch_rad = doc.child_number(att, "pitch", Quantity::Angle);
+  ic.attitude.heading_rad = doc.child_number(att, "heading", Quantity::Angle);
+  if (std::abs(ic.attitude.pitch_rad) > half_pi)
+    doc.fail(doc.child(att, "pitch"), "a pitch angle within +-90 deg", std::to_string(ic.attitude.pitch_rad) + " rad");
+  ic.omega_body_rps = doc.vector3(doc.child(e, "body_rates"), Quantity::AngularRate);
+}
+
+void read_run(const XmlDocument& doc, const XmlElement& e, Scenario& s) {
+  doc.allow_only(e, {"duration", "step", "output_interval"});
+  s.duration_s = doc.child_number(e, "duration", Quantity::Time);
+  s.step_s = doc.child_number(e, "step", Quantity::Time);
+  s.output_interval_s = doc.child_number(e, "output_interval", Quantity::Time);
+  if (!(s.step_s >= 1e-6 && s.step_s <= 1.0))
+    doc.fail(doc.child(e, "step"), "an integration step between 1 us and 1 s", std::to_string(s.step_s) + " s");
+  if (!(s.duration_s >= 0.0 && s.duration_s <= 1.0e6))
+    doc.fail(doc.child(e, "duration"), "a duration between 0 and 1e6 s", std::to_string(s.duration_s) + " s");
+  if (s.duration_s > 0.0 && !whole_ratio(s.duration_s, s.step_s))
+    doc.fail(doc.child(e, "duration"), "a whole number of integration steps", std::to_string(s.duration_s / s.step_s));
+  if (!whole_ratio(s.output_interval_s, s.step_s))
+    doc.fail(doc.child(e, "output_interval"), "a whole number (>= 1) of integration steps",
+             std::to_string(s.output_interval_s / s.step_s));
+}
+
+Scenario read_scenario(const XmlDocument& doc) {
+  const XmlElement& root = doc.root("scenario");
+  doc.allow_only(root, {"description", "vehicle", "earth", "environment", "initial_state", "run"});
+  Scenario s;
+  s.name = doc.attribute(root, "name");
+  const std::filesystem::path vehicle = doc.attribute(doc.child(root, "vehicle"), "file");
+  s.vehicle_file = vehicle.is_absolute() ? vehicle : doc.path().parent_path() / vehicle;
+
+  const XmlElement& earth = doc.child(root, "earth");
+  const std::string model = doc.attribute(earth, "model");
+  const auto kind = parse_earth_kind(model);
+  if (!kind)
+    doc.fail(earth, "model=\"wgs84_rotating\", \"wgs84_nonrotating\", \"round_rotating\" or \"round_nonrotating\"",
+             "model=\"" + model + "\"");
+  s.earth = *kind;
+
+  if (const XmlElement* env = doc.optional_child(root, "environment")) read_environment(doc, *env, s);
+  read_initial_state(doc, doc.child(root, "initial_state"), s.initial);
+  read_run(doc, doc.child(root, "run"), s);
+  return s;
+}
+
+}  // namespace
+
+std::uint64_t Scenario::step_count() const {
+  return duration_s > 0.0 ? whole_ratio(duration_s, step_s).value_or(0) : 0;
+}
+
+std::uint64_t Scenario::steps_per_output() const { return whole_ratio(output_interval_s, step_s).value_or(1); }
+
+Environment Scenario::environment() const {
+  Environment env;
+  env.earth = EarthModel::make(earth);
+  env.atmosphere = Atmosphere(isa_offset_K);
+  env.wind = WindProfile(wind_layers);
+  return env;
+}
+
+Scenario load_scenario(const std::filesystem::path& file) { return read_scenario(XmlDocument(file)); }
+
+Scenario parse_scenario(std::string_view xml, const std::filesystem::path& name) {
+  return read_scenario(XmlDocument(xml, name));
+}
+
+Simulation run_scenario(const Scenario& s, std::shared_ptr<const Vehicle> vehicle, const SampleSink& out) {
+  Simulation sim(std::move(vehicle), s.environment(), s.initial, s.step_s);
+  const std::uint64_t n = s.step_count(), every = s.steps_per_output();
+  if (out) out(sample(sim));
+  for (std::uint64_t i = 1; i <= n; ++i) {
+    sim.step();
+    if (out && i % every == 0) out(sample(sim));
+  }
+  return sim;
+}
+
+}  // namespace fdm

@@ -1,0 +1,59 @@
+#include "fdm/simulation.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace fdm {
+
+RigidBodyState initial_state(const InitialConditions& ic, const Environment& env) {
+  RigidBodyState s;
+  s.pos_ecef_m = env.earth.ellipsoid.to_ecef(ic.position);
+  const Eigen::Matrix3d T_ned_from_ecef =
+      Ellipsoid::dcm_ned_from_ecef(ic.position.latitude_rad, ic.position.longitude_rad);
+  const Eigen::Quaterniond q_ned_from_ecef(T_ned_from_ecef.transpose());  // active ECEF -> NED
+  const Eigen::Quaterniond q_body_in_ned = quaternion_from_euler(ic.attitude);
+  s.att_ecef = (q_ned_from_ecef * q_body_in_ned).normalized();
+  const Eigen::Matrix3d T_body_from_ned = dcm_body_from_reference(ic.attitude);
+  if (ic.airspeed_mps) {
+    const double a = ic.airspeed_angles.alpha_rad, b = ic.airspeed_angles.beta_rad;
+    const Eigen::Vector3d air_body =
+        *ic.airspeed_mps * Eigen::Vector3d(std::cos(a) * std::cos(b), std::sin(b), std::sin(a) * std::cos(b));
+    s.vel_body_mps = air_body + T_body_from_ned * env.wind.wind_ned_mps(ic.position.height_m);
+  } else {
+    s.vel_body_mps = T_body_from_ned * ic.vel_ned_mps;
+  }
+  s.omega_body_rps = ic.omega_body_rps;
+  return s;
+}
+
+Simulation::Simulation(std::shared_ptr<const Vehicle> vehicle, Environment env, InitialConditions ic,
+                       double step_s)
+    : vehicle_(std::move(vehicle)), env_(std::move(env)), ic_(std::move(ic)), step_s_(step_s) {
+  if (!vehicle_) throw std::invalid_argument("simulation: no vehicle");
+  if (!(step_s_ > 0.0) || !std::isfinite(step_s_))
+    throw std::invalid_argument("simulation: the integration step must be a positive number of seconds");
+  reset();
+}
+
+void Simulation::reset() {
+  step_count_ = 0;
+  state_ = initial_state(ic_, env_);
+}
+
+RigidBodyDerivative Simulation::derivative(const RigidBodyState& s) const {
+  const FlightConditions c = flight_conditions(s, env_);
+  return rigid_body_derivative(s, vehicle_->mass(), vehicle_->forces(c), env_.earth);
+}
+
+void Simulation::step() {
+  const double h = step_s_;
+  const RigidBodyDerivative k1 = derivative(state_);                      // (2.33)
+  const RigidBodyDerivative k2 = derivative(advance(state_, k1, 0.5 * h));  // (2.34)
+  const RigidBodyDerivative k3 = derivative(advance(state_, k2, 0.5 * h));  // (2.35)
+  const RigidBodyDerivative k4 = derivative(advance(state_, k3, h));        // (2.36)
+  state_ = advance(state_, rk4_slope(k1, k2, k3, k4), h);                 // (2.32)
+  state_.att_ecef.normalize();  // keep the quaternion a rotation; the error is O(h^5) per step
+  ++step_count_;
+}
+
+}  // namespace fdm

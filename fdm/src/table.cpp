@@ -1,0 +1,85 @@
+#include "fdm/table.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace fdm {
+namespace {
+double lerp(double a, double b, double t) { return a + (b - a) * t; }
+
+void require_size(std::size_t got, std::size_t want, const char* what) {
+  if (got != want)
+    throw std::invalid_argument(std::string(what) + ": expected " + std::to_string(want) + " values, found " +
+                                std::to_string(got));
+}
+}  // namespace
+
+Breakpoints::Breakpoints(std::vector<double> values) : values_(std::move(values)) {
+  if (values_.empty()) throw std::invalid_argument("table: expected at least one breakpoint, found none");
+  for (std::size_t i = 0; i < values_.size(); ++i) {
+    if (!std::isfinite(values_[i]))
+      throw std::invalid_argument("table: breakpoint " + std::to_string(i + 1) + " is not a finite number");
+    if (i > 0 && !(values_[i] > values_[i - 1]))
+      throw std::invalid_argument("table: breakpoints must be strictly increasing, but breakpoint " +
+                                  std::to_string(i + 1) + " is not greater than the one before it");
+  }
+}
+
+Breakpoints::Cell Breakpoints::locate(double x) const {
+  const std::size_t n = values_.size();
+  if (n == 1 || !(x > values_.front())) return {0, 0.0};  // also catches NaN: clamp low
+  if (x >= values_.back()) return {n - 2, 1.0};
+  const auto it = std::upper_bound(values_.begin(), values_.end(), x);
+  const std::size_t i = static_cast<std::size_t>(it - values_.begin()) - 1;
+  return {i, (x - values_[i]) / (values_[i + 1] - values_[i])};
+}
+
+Table1D::Table1D(std::vector<double> x, std::vector<double> y) : x_(std::move(x)), y_(std::move(y)) {
+  require_size(y_.size(), x_.size(), "1-D table");
+}
+
+double Table1D::operator()(double x) const {
+  if (y_.size() == 1) return y_[0];
+  const auto c = x_.locate(x);
+  return lerp(y_[c.index], y_[c.index + 1], c.fraction);
+}
+
+Table2D::Table2D(std::vector<double> x, std::vector<double> y, std::vector<double> values)
+    : x_(std::move(x)), y_(std::move(y)), v_(std::move(values)) {
+  require_size(v_.size(), x_.size() * y_.size(), "2-D table");
+}
+
+double Table2D::operator()(double x, double y) const {
+  const std::size_t ny = y_.size();
+  const auto cx = x_.locate(x);
+  const auto cy = y_.locate(y);
+  const std::size_t i1 = std::min(cx.index + 1, x_.size() - 1), j1 = std::min(cy.index + 1, ny - 1);
+  auto at = [&](std::size_t i, std::size_t j) { return v_[i * ny + j]; };
+  const double lo = lerp(at(cx.index, cy.index), at(cx.index, j1), cy.fraction);
+  const double hi = lerp(at(i1, cy.index), at(i1, j1), cy.fraction);
+  return lerp(lo, hi, cx.fraction);
+}
+
+Table3D::Table3D(std::vector<double> x, std::vector<double> y, std::vector<double> z, std::vector<double> values)
+    : x_(std::move(x)), y_(std::move(y)), z_(std::move(z)), v_(std::move(values)) {
+  require_size(v_.size(), x_.size() * y_.size() * z_.size(), "3-D table");
+}
+
+double Table3D::operator()(double x, double y, double z) const {
+  const std::size_t ny = y_.size(), nz = z_.size();
+  const auto cx = x_.locate(x);
+  const auto cy = y_.locate(y);
+  const auto cz = z_.locate(z);
+  const std::size_t i1 = std::min(cx.index + 1, x_.size() - 1);
+  const std::size_t j1 = std::min(cy.index + 1, ny - 1), k1 = std::min(cz.index + 1, nz - 1);
+  auto at = [&](std::size_t i, std::size_t j, std::size_t k) { return v_[(i * ny + j) * nz + k]; };
+  auto plane = [&](std::size_t i) {
+    const double lo = lerp(at(i, cy.index, cz.index), at(i, cy.index, k1), cz.fraction);
+    const double hi = lerp(at(i, j1, cz.index), at(i, j1, k1), cz.fraction);
+    return lerp(lo, hi, cy.fraction);
+  };
+  return lerp(plane(cx.index), plane(i1), cx.fraction);
+}
+
+}  // namespace fdm

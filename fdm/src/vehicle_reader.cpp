@@ -1,0 +1,96 @@
+#include "fdm/vehicle_reader.h"
+
+#include "fdm/constant_coefficient_body.h"
+#include "xml_document.h"
+
+namespace fdm {
+namespace {
+
+Eigen::Matrix3d read_inertia(const XmlDocument& doc, const XmlElement& e) {
+  doc.allow_only(e, {"ixx", "iyy", "izz", "ixy", "ixz", "iyz"});
+  const double ixx = doc.child_number(e, "ixx", Quantity::Inertia);
+  const double iyy = doc.child_number(e, "iyy", Quantity::Inertia);
+  const double izz = doc.child_number(e, "izz", Quantity::Inertia);
+  // Products of inertia are zero for a body symmetric about the planes concerned; they may be omitted.
+  const double ixy = doc.optional_child_number(e, "ixy", Quantity::Inertia).value_or(0.0);
+  const double ixz = doc.optional_child_number(e, "ixz", Quantity::Inertia).value_or(0.0);
+  const double iyz = doc.optional_child_number(e, "iyz", Quantity::Inertia).value_or(0.0);
+  if (ixx < 0.0 || iyy < 0.0 || izz < 0.0)
+    doc.fail(e, "non-negative moments of inertia", "a negative one");
+  // Any real body satisfies the triangle inequalities in any axes: Ixx + Iyy - Izz = 2 int z^2 dm >= 0.
+  if (ixx + iyy < izz || iyy + izz < ixx || izz + ixx < iyy)
+    doc.fail(e, "moments satisfying the triangle inequality (Ixx + Iyy >= Izz, ...)", "moments that violate it");
+  return inertia_tensor(ixx, iyy, izz, ixy, ixz, iyz);
+}
+
+MassElement read_mass_element(const XmlDocument& doc, const XmlElement& e) {
+  doc.allow_only(e, {"mass", "cm", "inertia"});
+  MassElement m;
+  m.name = doc.attribute(e, "name");
+  m.mass_kg = doc.child_number(e, "mass", Quantity::Mass);
+  if (!(m.mass_kg > 0.0)) doc.fail(doc.child(e, "mass"), "a positive mass", std::to_string(m.mass_kg) + " kg");
+  m.cm_body_m = doc.vector3(doc.child(e, "cm"), Quantity::Length);
+  if (const XmlElement* i = doc.optional_child(e, "inertia")) m.inertia_cm_kgm2 = read_inertia(doc, *i);
+  return m;
+}
+
+std::unique_ptr<ForceModel> read_constant_coefficient_body(const XmlDocument& doc, const XmlElement& e) {
+  doc.allow_only(e, {"reference_area", "span", "chord", "drag_coefficient", "roll_damping", "pitch_damping",
+                     "yaw_damping", "min_airspeed", "reference_point"});
+  ConstantCoefficients c;
+  c.reference_area_m2 = doc.child_number(e, "reference_area", Quantity::Area);
+  c.span_m = doc.child_number(e, "span", Quantity::Length);
+  c.chord_m = doc.child_number(e, "chord", Quantity::Length);
+  if (!(c.reference_area_m2 > 0.0) || !(c.span_m > 0.0) || !(c.chord_m > 0.0))
+    doc.fail(e, "a positive reference area, span and chord", "a value that is zero or negative");
+  c.drag = doc.child_number(e, "drag_coefficient", Quantity::Dimensionless);
+  // An absent damping derivative is an undamped axis (the NASA sphere).
+  c.roll_damping_per_rad = doc.optional_child_number(e, "roll_damping", Quantity::PerAngle).value_or(0.0);
+  c.pitch_damping_per_rad = doc.optional_child_number(e, "pitch_damping", Quantity::PerAngle).value_or(0.0);
+  c.yaw_damping_per_rad = doc.optional_child_number(e, "yaw_damping", Quantity::PerAngle).value_or(0.0);
+  c.min_airspeed_mps = doc.optional_child_number(e, "min_airspeed", Quantity::Velocity).value_or(0.0);
+  if (c.min_airspeed_mps < 0.0) doc.fail(doc.child(e, "min_airspeed"), "a non-negative airspeed", "a negative one");
+  const std::string rates = doc.optional_attribute(e, "damping_rates").value_or("air");
+  if (rates != "air" && rates != "inertial")
+    doc.fail(e, "damping_rates=\"air\" or damping_rates=\"inertial\"", "damping_rates=\"" + rates + "\"");
+  c.damping_rates = rates == "air" ? DampingRates::Air : DampingRates::Inertial;
+  if (const XmlElement* r = doc.optional_child(e, "reference_point"))
+    c.reference_point_body_m = doc.vector3(*r, Quantity::Length);
+  return std::make_unique<ConstantCoefficientBody>(c);
+}
+
+std::shared_ptr<const Vehicle> read_vehicle(const XmlDocument& doc) {
+  const XmlElement& root = doc.root("vehicle");
+  doc.allow_only(root, {"description", "mass_properties", "aerodynamics"});
+  const std::string name = doc.attribute(root, "name");
+
+  const XmlElement& mp = doc.child(root, "mass_properties");
+  doc.allow_only(mp, {"element"});
+  std::vector<MassElement> elements;
+  for (const XmlElement* e : doc.children(mp, "element")) elements.push_back(read_mass_element(doc, *e));
+  if (elements.empty()) doc.fail(mp, "at least one <element>", "none");
+
+  std::vector<std::unique_ptr<ForceModel>> models;
+  if (const XmlElement* aero = doc.optional_child(root, "aerodynamics")) {
+    doc.allow_only(*aero, {"constant_coefficient_body"});
+    for (const XmlElement* b : doc.children(*aero, "constant_coefficient_body"))
+      models.push_back(read_constant_coefficient_body(doc, *b));
+  }
+  try {
+    return std::make_shared<const Vehicle>(name, std::move(elements), std::move(models));
+  } catch (const std::invalid_argument& err) {
+    doc.fail(mp, "a physical mass distribution", err.what());
+  }
+}
+
+}  // namespace
+
+std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& file) {
+  return read_vehicle(XmlDocument(file));
+}
+
+std::shared_ptr<const Vehicle> parse_vehicle(std::string_view xml, const std::filesystem::path& name) {
+  return read_vehicle(XmlDocument(xml, name));
+}
+
+}  // namespace fdm

@@ -1,0 +1,32 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+if(NOT EXISTS "${FLIGHTSIM_REFDATA_DIR}/README.md")
+  message(FATAL_ERROR "Reference data not found at FLIGHTSIM_REFDATA_DIR=${FLIGHTSIM_REFDATA_DIR}: "
+                      "the tests need ../shared/refdata beside the clone.")
+endif()
+
+# Support code shared by the test programs: reading the reference CSV files.
+add_library(test_support STATIC support/refdata.cpp)
+target_include_directories(test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_support PUBLIC fdm GTest::gtest PRIVATE flightsim_options)
+target_compile_definitions(test_support PUBLIC
+  FLIGHTSIM_REFDATA_DIR="${FLIGHTSIM_REFDATA_DIR}"
+  FLIGHTSIM_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
+  FLIGHTSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# One program for the FDM unit and validation tests (tests/fdm/*.cpp).
+file(GLOB FDM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fdm/*.cpp)
+add_executable(fdm_tests ${FDM_TEST_SOURCES})
+target_link_libraries(fdm_tests PRIVATE test_support fdm GTest::gtest_main flightsim_options)
+gtest_discover_tests(fdm_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "fdm")
+
+# The command-line interface (tests/cli/*.cpp).
+file(GLOB CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(cli_tests ${CLI_TEST_SOURCES})
+target_link_libraries(cli_tests PRIVATE test_support flightsim_cli GTest::gtest_main flightsim_options)
+gtest_discover_tests(cli_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "cli")
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()
