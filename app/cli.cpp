@@ -60,15 +60,17 @@ int cmd_atmosphere(std::vector<std::string_view> args, std::ostream& out) {
   std::erase_if(args, [&](std::string_view a) { return a == "--geopotential" ? (geopotential = true) : false; });
   if (args.empty()) throw UsageError{"atmosphere: expected at least one altitude in metres"};
   const auto altitudes = parse_numbers(args, "atmosphere");
+  for (double h : altitudes) {
+    const double z = geopotential ? fdm::Atmosphere::geometric_from_geopotential(h) : h;
+    if (!(z >= fdm::Atmosphere::kMinAltitude_m && z <= fdm::Atmosphere::kMaxGeometricAltitude_m))
+      throw UsageError{"atmosphere: altitude " + std::to_string(h) +
+                       " m is outside the model (-5000 m to 86000 m geometric)"};
+  }
   const fdm::Atmosphere atm;
   write_csv_header(out, std::vector<std::string_view>{"altitude_m", "temperature_K", "pressure_Pa", "density_kg_m3",
                                                       "speed_of_sound_mps", "dynamic_viscosity_Pa_s",
                                                       "kinematic_viscosity_m2_s"});
   for (double h : altitudes) {
-    const double z = geopotential ? fdm::Atmosphere::geometric_from_geopotential(h) : h;
-    if (z < fdm::Atmosphere::kMinAltitude_m || z > fdm::Atmosphere::kMaxGeometricAltitude_m)
-      throw UsageError{"atmosphere: altitude " + std::string(std::to_string(h)) +
-                       " m is outside the model (-5000 m to 86000 m geometric)"};
     const auto s = geopotential ? atm.at_geopotential(h) : atm.at_geometric(h);
     const double row[] = {h, s.temperature_K, s.pressure_Pa, s.density_kg_m3, s.speed_of_sound_mps,
                           s.dynamic_viscosity_Pa_s, s.kinematic_viscosity_m2_s};

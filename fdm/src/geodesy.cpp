@@ -2,8 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace fdm {
+namespace {
+// atan2 returns -pi for y = -0 (or a y so small that the angle rounds to -pi), e.g. on the
+// 180th meridian; the documented range of Geodetic::longitude_rad is (-pi, pi].
+double longitude_from(double y, double x) {
+  const double lon = std::atan2(y, x);
+  return lon <= -std::numbers::pi ? std::numbers::pi : lon;
+}
+}  // namespace
 
 Ellipsoid::Ellipsoid(double a, double f)
     : a_(a), b_(a * (1.0 - f)), e2_(f * (2.0 - f)), ep2_((a * a - b_ * b_) / (b_ * b_)) {}
@@ -42,7 +51,7 @@ Geodetic Ellipsoid::to_geodetic(const Eigen::Vector3d& p) const {
   Geodetic g;
   g.height_m = U * (1.0 - b_ * b_ / (a_ * V));                   // (1.25)
   g.latitude_rad = std::atan2(z + ep2_ * Z0, r);                 // (1.26), atan2 so the poles work
-  g.longitude_rad = std::atan2(y, x);                            // (1.27), atan2 for all quadrants
+  g.longitude_rad = longitude_from(y, x);                        // (1.27), atan2 for all quadrants
   return g;
 }
 
@@ -50,7 +59,7 @@ Geodetic Ellipsoid::to_geodetic_near_centre(const Eigen::Vector3d& p) const {
   // Only reachable within ~53 km of the centre (G <= 0). Fixed-point iteration on latitude.
   const double r = std::hypot(p.x(), p.y());
   Geodetic g;
-  g.longitude_rad = std::atan2(p.y(), p.x());
+  g.longitude_rad = longitude_from(p.y(), p.x());
   double lat = std::atan2(p.z(), r * (1.0 - e2_));
   for (int i = 0; i < 8; ++i) {
     const double n = a_ / std::sqrt(1.0 - e2_ * std::sin(lat) * std::sin(lat));

@@ -17,7 +17,8 @@ Eigen::Matrix3d inertia_tensor(double ixx, double iyy, double izz, double ixy, d
 Eigen::Matrix3d inertia_about_origin(const MassElement& e) {
   const Eigen::Vector3d& r = e.cm_body_m;
   // (2.210): I0 + m [ (y^2+z^2) -xy -xz ; -yx (x^2+z^2) -yz ; -zx -zy (x^2+y^2) ] = I0 - m [r]x^2
-  return e.inertia_cm_kgm2 - e.mass_kg * skew(r) * skew(r);
+  // [r]x^2 first: it is exactly symmetric in floating point, (m [r]x) [r]x is not (m y x != m x y).
+  return e.inertia_cm_kgm2 - e.mass_kg * (skew(r) * skew(r));
 }
 
 Eigen::Matrix<double, 6, 6> generalized_mass_matrix(double m, const Eigen::Vector3d& s, const Eigen::Matrix3d& i) {

@@ -47,7 +47,9 @@ RigidBodyDerivative rigid_body_derivative(const RigidBodyState& s, const MassPro
 
   // Inertial acceleration of the origin, less dV/dt|body (header comment).
   const Eigen::Vector3d a_origin = (w + w_ie).cross(v) + w_ie.cross(w_ie.cross(r_body));
-  const Eigen::Vector3d g_body = T_body_from_ecef * earth.gravitation_ecef(s.pos_ecef_m);
+  // Gravitation acts at the centre of mass: evaluate the field there, not at the origin.
+  const Eigen::Vector3d cm_ecef = s.pos_ecef_m + T_ecef_from_body * (S / mass.mass_kg);
+  const Eigen::Vector3d g_body = T_body_from_ecef * earth.gravitation_ecef(cm_ecef);
 
   Eigen::Matrix<double, 6, 1> rhs;  // (2.23) on a rotating Earth
   rhs.head<3>() = applied.force_body_N + mass.mass_kg * g_body - mass.mass_kg * a_origin - w.cross(w.cross(S));

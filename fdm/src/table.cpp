@@ -6,7 +6,9 @@
 
 namespace fdm {
 namespace {
-double lerp(double a, double b, double t) { return a + (b - a) * t; }
+// Exact at both ends: a + (b - a) * 1 can differ from b by an ulp, and a clamped lookup must
+// return the end value itself.
+double lerp(double a, double b, double t) { return t == 1.0 ? b : a + (b - a) * t; }
 
 void require_size(std::size_t got, std::size_t want, const char* what) {
   if (got != want)

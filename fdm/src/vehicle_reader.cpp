@@ -1,10 +1,21 @@
 #include "fdm/vehicle_reader.h"
 
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+
 #include "fdm/constant_coefficient_body.h"
 #include "xml_document.h"
 
 namespace fdm {
 namespace {
+
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
 
 Eigen::Matrix3d read_inertia(const XmlDocument& doc, const XmlElement& e) {
   doc.allow_only(e, {"ixx", "iyy", "izz", "ixy", "ixz", "iyz"});
@@ -20,7 +31,19 @@ Eigen::Matrix3d read_inertia(const XmlDocument& doc, const XmlElement& e) {
   // Any real body satisfies the triangle inequalities in any axes: Ixx + Iyy - Izz = 2 int z^2 dm >= 0.
   if (ixx + iyy < izz || iyy + izz < ixx || izz + ixx < iyy)
     doc.fail(e, "moments satisfying the triangle inequality (Ixx + Iyy >= Izz, ...)", "moments that violate it");
-  return inertia_tensor(ixx, iyy, izz, ixy, ixz, iyz);
+  // With products of inertia the same must hold of the principal moments (the eigenvalues), which
+  // also makes the tensor positive semi-definite. Sorted p0 <= p1 <= p2, p0 + p1 >= p2 implies the
+  // other two inequalities and p0 >= 0. The tolerance absorbs the rounding of the eigen solver.
+  const Eigen::Matrix3d tensor = inertia_tensor(ixx, iyy, izz, ixy, ixz, iyz);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(tensor, Eigen::EigenvaluesOnly);
+  if (eig.info() != Eigen::Success || !eig.eigenvalues().allFinite())
+    doc.fail(e, "an inertia tensor with computable principal moments", "one whose eigenvalues could not be found");
+  const Eigen::Vector3d p = eig.eigenvalues();
+  const double tol = 1e-9 * p.cwiseAbs().sum();
+  if (p[0] + p[1] < p[2] - tol)
+    doc.fail(e, "a physical inertia tensor (positive semi-definite, principal moments satisfying the triangle inequality)",
+             "principal moments " + num(p[0]) + ", " + num(p[1]) + ", " + num(p[2]) + " kg*m2");
+  return tensor;
 }
 
 MassElement read_mass_element(const XmlDocument& doc, const XmlElement& e) {
@@ -31,6 +54,10 @@ MassElement read_mass_element(const XmlDocument& doc, const XmlElement& e) {
   if (!(m.mass_kg > 0.0)) doc.fail(doc.child(e, "mass"), "a positive mass", std::to_string(m.mass_kg) + " kg");
   m.cm_body_m = doc.vector3(doc.child(e, "cm"), Quantity::Length);
   if (const XmlElement* i = doc.optional_child(e, "inertia")) m.inertia_cm_kgm2 = read_inertia(doc, *i);
+  // Finite inputs can still overflow in the first moment m r or in Steiner's term m r^2.
+  if (!(m.mass_kg * m.cm_body_m).allFinite() || !inertia_about_origin(m).allFinite())
+    doc.fail(e, "a mass element whose first moment and inertia about the body origin are finite",
+             "mass " + num(m.mass_kg) + " kg at " + num(m.cm_body_m.stableNorm()) + " m from the origin, which overflow");
   return m;
 }
 
@@ -76,11 +103,20 @@ std::shared_ptr<const Vehicle> read_vehicle(const XmlDocument& doc) {
     for (const XmlElement* b : doc.children(*aero, "constant_coefficient_body"))
       models.push_back(read_constant_coefficient_body(doc, *b));
   }
+  std::shared_ptr<const Vehicle> vehicle;
   try {
-    return std::make_shared<const Vehicle>(name, std::move(elements), std::move(models));
+    vehicle = std::make_shared<const Vehicle>(name, std::move(elements), std::move(models));
   } catch (const std::invalid_argument& err) {
     doc.fail(mp, "a physical mass distribution", err.what());
   }
+  // The sums over the elements may overflow, and a nearly singular mass matrix may have no finite inverse.
+  const MassProperties& p = vehicle->mass();
+  if (!std::isfinite(p.mass_kg) || !p.first_moment_kgm.allFinite() || !p.inertia_kgm2.allFinite())
+    doc.fail(mp, "a mass distribution with finite totals",
+             "totals that overflow (total mass " + num(p.mass_kg) + " kg)");
+  if (!p.generalized_mass_inverse.allFinite())
+    doc.fail(mp, "a mass distribution with an invertible generalized mass matrix", "one too close to singular");
+  return vehicle;
 }
 
 }  // namespace

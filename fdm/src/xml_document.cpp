@@ -141,7 +141,12 @@ std::vector<double> XmlDocument::parse_numbers(const XmlElement& e, Quantity q) 
     const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
     if (ec != std::errc() || ptr != token.data() + token.size() || !std::isfinite(v))
       fail(e, "a finite number (" + std::string(quantity_name(q)) + ")", excerpt(token));
-    out.push_back(conv.to_si(v));
+    // A finite number can still overflow when converted to SI (1e308 km).
+    const double si = conv.to_si(v);
+    if (!std::isfinite(si))
+      fail(e, "a number (" + std::string(quantity_name(q)) + ") that is finite in SI units",
+           excerpt(token) + ", which overflows when converted");
+    out.push_back(si);
     rest = end == std::string_view::npos ? std::string_view() : rest.substr(end);
   }
   return out;

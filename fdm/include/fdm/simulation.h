@@ -35,6 +35,8 @@ class Simulation {
   void step();
   /// Back to the initial conditions at time zero.
   void reset();
+  /// Replaces the state (a reposition); time goes on.
+  void set_state(const RigidBodyState& s) { state_ = s; }
 
   /// The derivative of the state: a pure function of (state, vehicle, environment).
   RigidBodyDerivative derivative(const RigidBodyState& s) const;
