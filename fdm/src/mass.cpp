@@ -1,8 +1,10 @@
 #include "fdm/mass.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 
 #include "fdm/rotations.h"
 
@@ -17,8 +19,11 @@ Eigen::Matrix3d inertia_tensor(double ixx, double iyy, double izz, double ixy, d
 Eigen::Matrix3d inertia_about_origin(const MassElement& e) {
   const Eigen::Vector3d& r = e.cm_body_m;
   // (2.210): I0 + m [ (y^2+z^2) -xy -xz ; -yx (x^2+z^2) -yz ; -zx -zy (x^2+y^2) ] = I0 - m [r]x^2
-  // [r]x^2 first: it is exactly symmetric in floating point, (m [r]x) [r]x is not (m y x != m x y).
-  return e.inertia_cm_kgm2 - e.mass_kg * (skew(r) * skew(r));
+  // [r]x^2 is evaluated on its own: it is exactly symmetric in floating point, whereas
+  // m * [r]x * [r]x (which Eigen evaluates as (m [r]x) [r]x even when parenthesised) is not,
+  // since (m y) x != (m x) y, and the inertia tensor must be symmetric.
+  const Eigen::Matrix3d rr = skew(r) * skew(r);
+  return e.inertia_cm_kgm2 - e.mass_kg * rr;
 }
 
 Eigen::Matrix<double, 6, 6> generalized_mass_matrix(double m, const Eigen::Vector3d& s, const Eigen::Matrix3d& i) {
@@ -38,6 +43,19 @@ MassProperties MassProperties::from_elements(const std::vector<MassElement>& ele
     p.inertia_kgm2 += inertia_about_origin(e);
   }
   if (!(p.mass_kg > 0.0)) throw std::invalid_argument("the total mass must be positive");
+  // M is positive definite exactly when the inertia about the centre of mass, I_b + [S]x^2 / m
+  // (Steiner's theorem backwards), is. That is computed by cancellation from numbers of the size
+  // of trace(I_b), so a singular distribution (one point mass, or any masses on one line) comes
+  // out with rounding-level eigenvalues of either sign, which the Cholesky factorisation below
+  // accepts when they happen to be positive. Require the smallest principal moment about the
+  // centre of mass to be clearly above that rounding (1e-10 of the trace is ~1e6 ulp).
+  const Eigen::Matrix3d s_cross = skew(p.first_moment_kgm);
+  const Eigen::Matrix3d s_cross2 = s_cross * s_cross;
+  const Eigen::Matrix3d inertia_cm = p.inertia_kgm2 + s_cross2 / p.mass_kg;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(inertia_cm, Eigen::EigenvaluesOnly);
+  if (principal.info() != Eigen::Success ||
+      !(principal.eigenvalues().minCoeff() > 1e-10 * std::abs(p.inertia_kgm2.trace())))
+    throw std::invalid_argument("the inertia tensor about the centre of mass is not positive definite");
   const Eigen::Matrix<double, 6, 6> M = generalized_mass_matrix(p.mass_kg, p.first_moment_kgm, p.inertia_kgm2);
   const Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt(M);  // M is symmetric positive definite
   if (llt.info() != Eigen::Success)

@@ -29,14 +29,23 @@ EulerAngles euler_from_dcm(const Eigen::Matrix3d& T) {
   const double horizontal = std::hypot(T(0, 0), T(0, 1));  // |cos(theta)|
   e.pitch_rad = std::atan2(-T(0, 2), horizontal);
   if (horizontal > 1e-9) {
-    e.roll_rad = std::atan2(T(1, 2), T(2, 2));
     e.heading_rad = std::atan2(T(0, 1), T(0, 0));
+    // Roll from the O(1) entries of rows 1 and 2 given heading, rather than atan2(T12, T22):
+    // near +-90 deg T12 and T22 are O(cos theta), so rounding of ~1e-16 in them (a matrix from a
+    // quaternion, say) would make roll and heading independently wrong by ~1e-16 / cos theta and
+    // the rotation wrong by as much (1e-7 rad at the 1e-9 threshold). This way an error in
+    // heading is carried into roll so that psi -/+ phi, which is what the matrix fixes there,
+    // stays right. From (1.4): T20 sin psi - T21 cos psi = sin phi, T11 cos psi - T10 sin psi = cos phi.
+    const double sp = std::sin(e.heading_rad), cp = std::cos(e.heading_rad);
+    e.roll_rad = std::atan2(T(2, 0) * sp - T(2, 1) * cp, T(1, 1) * cp - T(1, 0) * sp);
   } else {
     // Gimbal lock: only psi - phi (theta = +90) or psi + phi (theta = -90) is defined.
     // With phi = 0, rows 1 of (1.4) reduce to [-sin psi, cos psi, 0] in both cases.
     e.roll_rad = 0.0;
     e.heading_rad = std::atan2(-T(1, 0), T(1, 1));
   }
+  // atan2 gives -pi for a -0 sine; the documented range of heading is (-pi, pi].
+  if (e.heading_rad <= -std::numbers::pi) e.heading_rad = std::numbers::pi;
   return e;
 }
 

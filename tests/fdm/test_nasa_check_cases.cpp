@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <map>
 #include <string>
@@ -113,7 +114,20 @@ std::map<std::string, double> spread(const CsvTable& s) {
   return out;
 }
 
+// One line per compared variable, the figures of docs/validation.md.
+void report(const std::string& scenario, const std::string& column, double error, double spread, double tolerance) {
+  std::printf("  %-13s %-33s error %-11.3g spread %-11.3g tolerance %.3g\n", scenario.c_str(), column.c_str(), error,
+              spread, tolerance);
+}
+
 std::filesystem::path nesc(const std::string& file) { return refdata_dir() / "nesc_check_cases" / file; }
+
+void expect_at_most(const std::map<std::string, double>& errors, const std::string& scenario, const std::string& column,
+                    double tolerance) {
+  const double e = errors.at(column);
+  report(scenario, column, e, std::nan(""), tolerance);
+  EXPECT_LE(e, tolerance) << scenario << " " << column;
+}
 
 void expect_within_spread(const std::string& scenario, const std::string& ref_file, const std::string& spread_file) {
   const auto errors = max_errors(run(scenario), CsvTable::read(nesc(ref_file)));
@@ -123,6 +137,7 @@ void expect_within_spread(const std::string& scenario, const std::string& ref_fi
     const auto e = errors.find(v.column);
     const auto t = tolerances.find(v.column);
     if (e == errors.end() || t == tolerances.end()) continue;
+    report(scenario, v.column, e->second, t->second, t->second + v.floor);
     EXPECT_LE(e->second, t->second + v.floor) << v.column << ": our largest error " << e->second
                                               << " exceeds the NASA inter-simulation spread " << t->second;
   }
@@ -133,9 +148,9 @@ TEST(NasaCheckCase, Case01DroppedSphereNoDrag) {
   // The figures: with exact J2 gravitation the altitude matches to 0.01 ft and the roll
   // angle (which drifts to -0.1254 deg in 30 s from Earth rotation) to 1e-5 deg; V_D to 0.001 ft/s
   // (reference README).
-  EXPECT_LE(errors.at("altitudeMsl_ft"), 0.01);
-  EXPECT_LE(errors.at("eulerAngle_deg_Roll"), 1e-5);
-  EXPECT_LE(errors.at("feVelocity_ft_s_Z"), 0.001);
+  expect_at_most(errors, "atmos_01.xml", "altitudeMsl_ft", 0.01);
+  expect_at_most(errors, "atmos_01.xml", "eulerAngle_deg_Roll", 1e-5);
+  expect_at_most(errors, "atmos_01.xml", "feVelocity_ft_s_Z", 0.001);
   expect_within_spread("atmos_01.xml", "case01_Atmos_01_sim_01_ref.csv", "case01_spread_1s.csv");
 }
 
@@ -145,11 +160,11 @@ TEST(NasaCheckCase, Case02TumblingBrickNoDamping) {
   // The figures: Euler angles within 0.01 deg and body rates within 0.005 deg/s (the
   // agreement of sim_06 with sim_01; sim_01 and sim_04 agree to 1e-9 deg).
   for (const char* c : {"eulerAngle_deg_Roll", "eulerAngle_deg_Pitch", "eulerAngle_deg_Yaw"})
-    EXPECT_LE(errors.at(c), 0.01) << c;
+    expect_at_most(errors, "atmos_02.xml", c, 0.01);
   for (const char* c : {"bodyAngularRateWrtEi_deg_s_Roll", "bodyAngularRateWrtEi_deg_s_Pitch",
                         "bodyAngularRateWrtEi_deg_s_Yaw"})
-    EXPECT_LE(errors.at(c), 0.005) << c;
-  EXPECT_LE(errors.at("altitudeMsl_ft"), 0.01);
+    expect_at_most(errors, "atmos_02.xml", c, 0.005);
+  expect_at_most(errors, "atmos_02.xml", "altitudeMsl_ft", 0.01);
 }
 
 TEST(NasaCheckCase, Case02ConservesRotationalEnergyAndAngularMomentum) {
@@ -176,11 +191,11 @@ TEST(NasaCheckCase, Case03TumblingBrickWithDamping) {
   // ourselves to that agreement, tighter than the README's suggested 0.01 deg/s and 0.2 deg.
   const auto errors = max_errors(run("atmos_03.xml"), CsvTable::read(nesc("case03_Atmos_03_sim_04_ref.csv")));
   for (const char* c : {"eulerAngle_deg_Roll", "eulerAngle_deg_Pitch", "eulerAngle_deg_Yaw"})
-    EXPECT_LE(errors.at(c), 0.09) << c;
+    expect_at_most(errors, "atmos_03.xml", c, 0.09);
   for (const char* c : {"bodyAngularRateWrtEi_deg_s_Roll", "bodyAngularRateWrtEi_deg_s_Pitch",
                         "bodyAngularRateWrtEi_deg_s_Yaw"})
-    EXPECT_LE(errors.at(c), 0.004) << c;
-  EXPECT_LE(errors.at("altitudeMsl_ft"), 0.01);
+    expect_at_most(errors, "atmos_03.xml", c, 0.004);
+  expect_at_most(errors, "atmos_03.xml", "altitudeMsl_ft", 0.01);
 }
 
 TEST(NasaCheckCase, Case06SphereWithDrag) {
