@@ -8,12 +8,14 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include "csv.h"
 #include "fdm/atmosphere.h"
 #include "fdm/file_error.h"
 #include "fdm/geodesy.h"
+#include "fdm/rt/runtime.h"
 #include "fdm/scenario.h"
 #include "fdm/vehicle_reader.h"
 
@@ -26,8 +28,10 @@ constexpr const char* kUsage =
     "usage: flightsim <command> [arguments]\n"
     "\n"
     "commands:\n"
-    "  run SCENARIO.xml [--out FILE.csv]   run a scenario as fast as possible, write its trajectory\n"
-    "                                      (CSV, one row per output interval) and print a summary\n"
+    "  run SCENARIO.xml [--out FILE.csv] [--realtime]\n"
+    "                                      run a scenario as fast as possible (or paced in real time\n"
+    "                                      on the FDM thread), write its trajectory (CSV, one row per\n"
+    "                                      output interval) and print a summary\n"
     "  demo                                run the demo flight (a cannonball shot along the equator)\n"
     "  atmosphere [--geopotential] ALT_M...  US Standard Atmosphere 1976 at the given altitudes\n"
     "  geodetic LAT_DEG LON_DEG H_M        WGS-84 geodetic coordinates to ECEF\n"
@@ -112,35 +116,90 @@ void print_summary(const fdm::Scenario& sc, const fdm::Simulation& sim, double w
       << "           roll " << p.roll_deg << " pitch " << p.pitch_deg << " heading " << p.heading_deg << " deg\n";
 }
 
+// The trajectory file: written under a temporary name and renamed when complete, so a failed
+// run never clobbers a good file.
+class TrajectoryFile {
+ public:
+  explicit TrajectoryFile(std::optional<std::filesystem::path> path) : path_(std::move(path)) {
+    if (!path_) return;
+    csv_.open(part());
+    if (!csv_) throw fdm::FileError(*path_, 0, "", "a writable file", "none");
+    write_csv_header(csv_, fdm::kTrajectoryColumns);
+  }
+  void write(const fdm::TrajectoryPoint& p) {
+    if (path_) write_csv_row(csv_, fdm::as_array(p));
+  }
+  void commit() {
+    if (!path_) return;
+    csv_.close();
+    if (!csv_) throw fdm::FileError(*path_, 0, "", "a complete write", "an I/O error");
+    std::filesystem::rename(part(), *path_);
+  }
+
+ private:
+  std::string part() const { return path_->string() + ".part"; }
+  std::optional<std::filesystem::path> path_;
+  std::ofstream csv_;
+};
+
+void print_telemetry(const fdm::rt::Telemetry& t, std::ostream& out) {
+  out << "telemetry  step compute p50 " << t.step_compute_p50_ns / 1e3 << " us, p99 " << t.step_compute_p99_ns / 1e3
+      << " us, max " << t.step_compute_max_ns / 1e3 << " us\n"
+      << "           lateness p50 " << t.lateness_p50_ns / 1e3 << " us, p99 " << t.lateness_p99_ns / 1e3
+      << " us, max " << t.lateness_max_ns / 1e3 << " us\n"
+      << "           cycles " << t.cycles << ", catch-up steps " << t.catch_up_steps << ", dropped steps "
+      << t.dropped_steps << ", lost samples " << t.sample_overruns << "\n";
+}
+
+// Paced on the FDM thread; this thread drains the sample stream into the file.
+fdm::Simulation run_realtime(const fdm::Scenario& sc, std::shared_ptr<const fdm::Vehicle> vehicle,
+                             TrajectoryFile& file, std::ostream& out) {
+  fdm::rt::RuntimeConfig cfg;
+  cfg.end_step = sc.step_count();
+  cfg.sample_capacity = 4096;
+  cfg.sample_every_steps = sc.steps_per_output();
+  cfg.log = [&out](std::string_view line) { out << line << "\n"; };
+  file.write(fdm::sample(fdm::Simulation(vehicle, sc.environment(), sc.initial, sc.step_s)));  // t = 0
+  fdm::rt::Runtime rt(fdm::Simulation(std::move(vehicle), sc.environment(), sc.initial, sc.step_s), cfg);
+  rt.start();
+  auto drain = [&] {
+    while (auto p = rt.next_sample()) file.write(*p);
+  };
+  while (rt.snapshot().run_state != fdm::rt::RunState::Stopped && rt.snapshot().run_state != fdm::rt::RunState::Faulted) {
+    drain();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  rt.stop();
+  drain();
+  const fdm::rt::Snapshot last = rt.snapshot();
+  if (last.fault.active)
+    throw std::runtime_error("the FDM stopped at t = " + std::to_string(last.fault.time_s) + " s: " +
+                             last.fault.variable.data() + " became " + std::to_string(last.fault.value));
+  print_telemetry(last.telemetry, out);
+  return rt.simulation();
+}
+
 int run_file(const std::filesystem::path& scenario_file, const std::optional<std::filesystem::path>& csv_file,
-             std::ostream& out) {
+             bool realtime, std::ostream& out) {
   const fdm::Scenario sc = fdm::load_scenario(scenario_file);
-  const auto vehicle = fdm::load_vehicle(sc.vehicle_file);
-  std::ofstream csv;
-  if (csv_file) {
-    // Written to a temporary name and renamed at the end: a failed run never clobbers a good file.
-    csv.open(csv_file->string() + ".part");
-    if (!csv) throw fdm::FileError(*csv_file, 0, "", "a writable file", "none");
-    write_csv_header(csv, fdm::kTrajectoryColumns);
-  }
+  auto vehicle = fdm::load_vehicle(sc.vehicle_file);
+  TrajectoryFile file(csv_file);
   const auto t0 = std::chrono::steady_clock::now();
-  const fdm::Simulation sim = fdm::run_scenario(sc, vehicle, [&](const fdm::TrajectoryPoint& p) {
-    if (csv_file) write_csv_row(csv, fdm::as_array(p));
-  });
+  const fdm::Simulation sim = realtime ? run_realtime(sc, vehicle, file, out)
+                                       : fdm::run_scenario(sc, vehicle, [&](const fdm::TrajectoryPoint& p) { file.write(p); });
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (csv_file) {
-    csv.close();
-    if (!csv) throw fdm::FileError(*csv_file, 0, "", "a complete write", "an I/O error");
-    std::filesystem::rename(csv_file->string() + ".part", *csv_file);
-  }
+  file.commit();
   print_summary(sc, sim, wall_s, out);
   return 0;
 }
 
 int cmd_run(const std::vector<std::string_view>& args, std::ostream& out) {
   std::optional<std::filesystem::path> scenario, csv;
+  bool realtime = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--out") {
+    if (args[i] == "--realtime") {
+      realtime = true;
+    } else if (args[i] == "--out") {
       if (i + 1 >= args.size()) throw UsageError{"run: --out needs a file name"};
       csv = std::string(args[++i]);
     } else if (!args[i].empty() && args[i][0] == '-') {
@@ -152,14 +211,14 @@ int cmd_run(const std::vector<std::string_view>& args, std::ostream& out) {
     }
   }
   if (!scenario) throw UsageError{"run: expected a scenario file"};
-  return run_file(*scenario, csv, out);
+  return run_file(*scenario, csv, realtime, out);
 }
 
 int cmd_demo(const std::vector<std::string_view>& args, std::ostream& out) {
   if (!args.empty()) throw UsageError{"demo: takes no arguments"};
   const std::filesystem::path file = std::filesystem::path(FLIGHTSIM_DATA_DIR) / "scenarios" / "demo.xml";
   out << "demo flight: " << file.string() << "\n";
-  return run_file(file, std::nullopt, out);
+  return run_file(file, std::nullopt, false, out);
 }
 
 }  // namespace

@@ -79,4 +79,13 @@ AtmosphereState Atmosphere::at_geopotential(double h) const {
   return s;
 }
 
+double Atmosphere::pressure_altitude_m(double p) {
+  std::size_t i = kLayers.size() - 1;
+  while (i > 0 && p > kLayers[i].base_pressure_Pa) --i;
+  const Layer& l = kLayers[i];
+  if (l.lapse_K_per_m == 0.0) return l.base_geopotential_m - l.base_temperature_K / kGMR * std::log(p / l.base_pressure_Pa);
+  const double t = l.base_temperature_K * std::pow(l.base_pressure_Pa / p, l.lapse_K_per_m / kGMR);
+  return l.base_geopotential_m + (t - l.base_temperature_K) / l.lapse_K_per_m;
+}
+
 }  // namespace fdm

@@ -2,8 +2,9 @@
 
 namespace fdm {
 
-FlightConditions flight_conditions(const RigidBodyState& s, const Environment& env) {
+FlightConditions flight_conditions(const RigidBodyState& s, const Environment& env, const Controls& controls) {
   FlightConditions c;
+  c.controls = controls;
   c.position = env.earth.ellipsoid.to_geodetic(s.pos_ecef_m);
   const Eigen::Matrix3d T_ned_from_ecef =
       Ellipsoid::dcm_ned_from_ecef(c.position.latitude_rad, c.position.longitude_rad);

@@ -40,17 +40,28 @@ void Simulation::reset() {
   state_ = initial_state(ic_, env_);
 }
 
-RigidBodyDerivative Simulation::derivative(const RigidBodyState& s) const {
-  const FlightConditions c = flight_conditions(s, env_);
+void Simulation::reposition(const InitialConditions& ic) {
+  ic_ = ic;
+  state_ = initial_state(ic_, env_);
+}
+
+void Simulation::change_vehicle(std::shared_ptr<const Vehicle> vehicle) {
+  if (!vehicle) throw std::invalid_argument("simulation: no vehicle");
+  vehicle_ = std::move(vehicle);
+}
+
+RigidBodyDerivative Simulation::derivative(const RigidBodyState& s, const Controls& controls) const {
+  const FlightConditions c = flight_conditions(s, env_, controls);
   return rigid_body_derivative(s, vehicle_->mass(), vehicle_->forces(c), env_.earth);
 }
 
-void Simulation::step() {
+void Simulation::step(const Controls& controls) {
   const double h = step_s_;
-  const RigidBodyDerivative k1 = derivative(state_);                      // (2.33)
-  const RigidBodyDerivative k2 = derivative(advance(state_, k1, 0.5 * h));  // (2.34)
-  const RigidBodyDerivative k3 = derivative(advance(state_, k2, 0.5 * h));  // (2.35)
-  const RigidBodyDerivative k4 = derivative(advance(state_, k3, h));        // (2.36)
+  controls_ = controls;
+  const RigidBodyDerivative k1 = derivative(state_, controls);                      // (2.33)
+  const RigidBodyDerivative k2 = derivative(advance(state_, k1, 0.5 * h), controls);  // (2.34)
+  const RigidBodyDerivative k3 = derivative(advance(state_, k2, 0.5 * h), controls);  // (2.35)
+  const RigidBodyDerivative k4 = derivative(advance(state_, k3, h), controls);        // (2.36)
   state_ = advance(state_, rk4_slope(k1, k2, k3, k4), h);                 // (2.32)
   state_.att_ecef.normalize();  // keep the quaternion a rotation; the error is O(h^5) per step
   ++step_count_;

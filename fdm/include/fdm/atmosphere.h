@@ -41,6 +41,13 @@ class Atmosphere {
   AtmosphereState at_geometric(double z_m) const;
   AtmosphereState at_geopotential(double h_m) const;
 
+  /// Pressure altitude: the geopotential altitude at which the standard day has pressure p
+  /// (the inverse of (2.39), (2.40)); what an altimeter set to 1013.25 hPa reads.
+  static double pressure_altitude_m(double pressure_Pa);
+  static constexpr double kSeaLevelPressure_Pa = 101325.0;
+  static constexpr double kSeaLevelDensity_kg_m3 = 1.225;  // 101325 M0 / (R* 288.15), rounded as tabulated
+  static constexpr double kSeaLevelSpeedOfSound_mps = 340.294;
+
  private:
   double isa_offset_K_;
 };

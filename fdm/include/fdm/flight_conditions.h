@@ -1,9 +1,10 @@
 #pragma once
-// The quantities that force models need, derived once per derivative evaluation from the state
-// and the environment: position, attitude, air data.
+// The quantities that force models need, derived once per derivative evaluation from the state,
+// the pilot's inputs and the environment: position, attitude, air data.
 #include <Eigen/Core>
 
 #include "fdm/atmosphere.h"
+#include "fdm/controls.h"
 #include "fdm/environment.h"
 #include "fdm/geodesy.h"
 #include "fdm/rigid_body.h"
@@ -12,6 +13,7 @@
 namespace fdm {
 
 struct FlightConditions {
+  Controls controls;                      // the pilot's inputs of this step
   Geodetic position;
   Eigen::Matrix3d T_body_from_ned;
   Eigen::Vector3d vel_ned_mps;            // relative to the Earth
@@ -26,6 +28,6 @@ struct FlightConditions {
   double dynamic_pressure_Pa = 0.0;
 };
 
-FlightConditions flight_conditions(const RigidBodyState& s, const Environment& env);
+FlightConditions flight_conditions(const RigidBodyState& s, const Environment& env, const Controls& controls = {});
 
 }  // namespace fdm

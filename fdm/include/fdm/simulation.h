@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 
+#include "fdm/controls.h"
 #include "fdm/environment.h"
 #include "fdm/flight_conditions.h"
 #include "fdm/rigid_body.h"
@@ -31,21 +32,27 @@ class Simulation {
  public:
   Simulation(std::shared_ptr<const Vehicle> vehicle, Environment env, InitialConditions ic, double step_s);
 
-  /// One RK4 step (2.32)-(2.36) of step_s seconds.
-  void step();
+  /// One RK4 step (2.32)-(2.36) of step_s seconds with the pilot's inputs held for the step.
+  void step(const Controls& controls = {});
   /// Back to the initial conditions at time zero.
   void reset();
-  /// Replaces the state (a reposition); time goes on.
+  /// Replaces the state; time goes on.
   void set_state(const RigidBodyState& s) { state_ = s; }
+  /// New initial conditions (a reposition): the state starts there, and reset() returns there.
+  void reposition(const InitialConditions& ic);
+  /// Another vehicle in the same place and motion (the mass properties change, the state stays).
+  void change_vehicle(std::shared_ptr<const Vehicle> vehicle);
+  const InitialConditions& initial_conditions() const { return ic_; }
 
-  /// The derivative of the state: a pure function of (state, vehicle, environment).
-  RigidBodyDerivative derivative(const RigidBodyState& s) const;
+  /// The derivative of the state: a pure function of (state, inputs, vehicle, environment).
+  RigidBodyDerivative derivative(const RigidBodyState& s, const Controls& controls = {}) const;
 
   double step_s() const { return step_s_; }
   std::uint64_t step_count() const { return step_count_; }
   double time_s() const { return static_cast<double>(step_count_) * step_s_; }
   const RigidBodyState& state() const { return state_; }
-  FlightConditions conditions() const { return flight_conditions(state_, env_); }
+  const Controls& controls() const { return controls_; }  // the inputs of the last step
+  FlightConditions conditions() const { return flight_conditions(state_, env_, controls_); }
   const Environment& environment() const { return env_; }
   const Vehicle& vehicle() const { return *vehicle_; }
 
@@ -56,6 +63,7 @@ class Simulation {
   double step_s_;
   std::uint64_t step_count_ = 0;
   RigidBodyState state_;
+  Controls controls_;
 };
 
 }  // namespace fdm

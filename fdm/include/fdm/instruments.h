@@ -1,0 +1,39 @@
+#pragma once
+// What the cockpit instruments are driven by, computed from the FDM state: the physical
+// quantities at the sensors (pitot-static air data, the ball's specific force). The instruments'
+// own behaviour (lag, the altimeter's pressure setting) belongs to the instrument models.
+#include <cstdint>
+
+#include "fdm/simulation.h"
+
+namespace fdm {
+
+enum Warning : std::uint32_t {
+  kWarningNone = 0,
+  kWarningLowRotorRpm = 1u << 0,  // set by rotorcraft (to come)
+  kWarningStall = 1u << 1,        // set by wings (to come)
+};
+
+struct InstrumentData {
+  double indicated_airspeed_mps = 0.0;  // calibrated airspeed from the impact pressure
+  double true_airspeed_mps = 0.0;
+  double pressure_altitude_m = 0.0;     // standard-day altitude of the static pressure
+  double static_pressure_Pa = 0.0;
+  double vertical_speed_mps = 0.0;      // up positive
+  double turn_rate_rps = 0.0;           // rate of change of heading
+  double slip_mps2 = 0.0;               // lateral specific force, body y (the ball moves opposite)
+  double load_factor = 0.0;             // -specific force along body z, in g
+  double engine_rpm = 0.0;              // no engine yet: 0
+  double rotor_rpm = 0.0;               // no rotor yet: 0
+  double manifold_pressure_Pa = 0.0;    // no engine yet: 0
+  double fuel_kg = 0.0;                 // no tanks yet: 0
+  std::uint32_t warnings = kWarningNone;
+};
+
+/// Calibrated airspeed from the impact pressure of a pitot tube: the subsonic isentropic
+/// relation, and Rayleigh's pitot formula above Mach 1 (NACA TR-1135 eqs. 48 and 100).
+double calibrated_airspeed_mps(double mach, double static_pressure_Pa);
+
+InstrumentData instrument_data(const Simulation& sim);
+
+}  // namespace fdm

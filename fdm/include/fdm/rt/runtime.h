@@ -1,0 +1,112 @@
+#pragma once
+// The FDM on its own real-time thread.
+//
+// One Runtime owns one Simulation and runs it on a dedicated std::thread at the simulation's
+// fixed step, paced against absolute deadlines of a monotonic clock (Pacer). Other threads talk
+// to it only through lock-free channels, so none of them can block it:
+//   commands   -> MpmcQueue<Command>, applied in order at step boundaries;
+//   pilot input -> Seqlock<Controls>, the latest value, read once per step;
+//   state out  <- Seqlock<Snapshot>, read by any number of readers at their own rate;
+//   samples    <- SpscRing<TrajectoryPoint>, every Nth step, for one recorder.
+// The hot path (integrate, publish) allocates nothing, takes no lock and does no I/O.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string_view>
+#include <thread>
+
+#include "fdm/rt/clock.h"
+#include "fdm/rt/command.h"
+#include "fdm/rt/latency_histogram.h"
+#include "fdm/rt/mpmc_queue.h"
+#include "fdm/rt/pacer.h"
+#include "fdm/rt/seqlock.h"
+#include "fdm/rt/snapshot.h"
+#include "fdm/rt/spsc_ring.h"
+#include "fdm/simulation.h"
+
+namespace fdm::rt {
+
+struct RuntimeConfig {
+  /// Catch-up bound: after a stall at most this much simulated time is run back to back; the
+  /// rest is dropped and counted. Simulated time never lags the schedule by more.
+  double max_lag_s = 0.05;
+  /// Ask for SCHED_FIFO at this priority; without permission fall back to SCHED_OTHER with a
+  /// 1 ns timer slack.
+  bool realtime_priority = true;
+  int fifo_priority = 40;
+  std::size_t command_capacity = 64;
+  /// Sample stream for a recorder: capacity in samples (0: none) and the steps between samples.
+  std::size_t sample_capacity = 0;
+  std::uint64_t sample_every_steps = 1;
+  /// Divergence limits: a state beyond them is a fault, like a non-finite one.
+  double max_speed_mps = 1.0e4;
+  double max_rate_rps = 1.0e3;
+  /// Stop by itself after this many steps since the last reset (0: run until shut down).
+  std::uint64_t end_step = 0;
+  /// Longest single sleep, so commands are seen promptly even with long steps or while paused.
+  double max_sleep_s = 0.01;
+  /// One line when the thread starts, saying which scheduling policy it got. Default: stderr.
+  std::function<void(std::string_view)> log;
+};
+
+class Runtime {
+ public:
+  /// `clock` must outlive the runtime; nullptr means the process's monotonic clock.
+  Runtime(Simulation sim, RuntimeConfig config = {}, Clock* clock = nullptr);
+  ~Runtime();  // shuts the thread down and joins it
+  Runtime(const Runtime&) = delete;
+  Runtime& operator=(const Runtime&) = delete;
+
+  void start();
+  /// Sends Shutdown and waits for the thread to end.
+  void stop();
+  /// Waits for the thread to end by itself (after RuntimeConfig::end_step, or a Shutdown).
+  void join();
+  bool joinable() const { return thread_.joinable(); }
+
+  /// From any thread. False if the queue is full (the command is not applied).
+  bool send(Command c);
+  /// From any one thread at a time (the input thread): the inputs for the next steps.
+  void set_inputs(const Controls& c) { inputs_.store(c); }
+  /// From any thread, at any rate.
+  Snapshot snapshot() const { return snapshot_.load(); }
+  std::uint64_t snapshot_version() const { return snapshot_.version(); }
+  /// From one recorder thread: the next sample of the stream, if any.
+  std::optional<TrajectoryPoint> next_sample() { return samples_ ? samples_->pop() : std::nullopt; }
+
+  /// The simulation, for inspection once the thread has stopped (not while it runs).
+  const Simulation& simulation() const { return sim_; }
+
+ private:
+  void run();
+  void choose_scheduling();
+  void apply(Command& c);
+  void run_due_steps();
+  bool integrate_one();  // false on a fault
+  void publish();
+
+  Simulation sim_;
+  RuntimeConfig config_;
+  MonotonicClock monotonic_;
+  Clock& clock_;
+  Pacer pacer_;
+  MpmcQueue<Command> commands_;
+  Seqlock<Controls> inputs_;
+  Seqlock<Snapshot> snapshot_;
+  std::unique_ptr<SpscRing<TrajectoryPoint>> samples_;
+  std::thread thread_;
+
+  // Owned by the FDM thread only.
+  RunState state_ = RunState::Starting;
+  Freezes freezes_;
+  Fault fault_;
+  Telemetry telemetry_;
+  LatencyHistogram compute_hist_, lateness_hist_;
+  std::uint64_t published_ = 0;
+  bool shutdown_ = false;
+};
+
+}  // namespace fdm::rt

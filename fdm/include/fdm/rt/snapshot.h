@@ -1,0 +1,62 @@
+#pragma once
+// What the FDM thread publishes after every cycle, for any number of readers (renderer,
+// instruments, recorder, network). Trivially copyable, so it travels through a seqlock.
+#include <array>
+#include <cstdint>
+
+#include "fdm/controls.h"
+#include "fdm/instruments.h"
+#include "fdm/trajectory.h"
+
+namespace fdm::rt {
+
+enum class RunState : std::uint8_t { Starting, Running, Paused, Faulted, Stopped };
+
+/// Running figures of the loop. Durations in nanoseconds; percentiles from LatencyHistogram.
+struct Telemetry {
+  std::int64_t step_compute_last_ns = 0, step_compute_p50_ns = 0, step_compute_p99_ns = 0, step_compute_max_ns = 0;
+  std::int64_t lateness_p50_ns = 0, lateness_p99_ns = 0, lateness_max_ns = 0;
+  std::uint64_t cycles = 0;            // wake-ups that ran at least one step
+  std::uint64_t catch_up_steps = 0;    // steps run beyond the first of a cycle (after a stall)
+  std::uint64_t dropped_steps = 0;     // steps given up beyond the catch-up bound
+  std::uint64_t sample_overruns = 0;   // samples lost because the recorder fell behind
+  std::uint64_t rejected_commands = 0; // commands that could not be applied (see the fault text)
+};
+
+/// Why integration stopped: the first variable found non-finite or diverging.
+struct Fault {
+  bool active = false;
+  std::array<char, 48> variable{};   // e.g. "vel_body_mps.z"
+  double time_s = 0.0;               // simulated time of the last good state
+  std::uint64_t step = 0;
+  double value = 0.0;                // what it became
+  Controls inputs;                   // the inputs of the failed step
+};
+
+/// Freezes: what stays fixed while time goes on.
+struct Freezes {
+  bool position = false;
+  bool attitude = false;
+  bool fuel = false;  // takes effect once vehicles carry fuel (C172 issue)
+};
+
+struct Snapshot {
+  std::uint64_t sequence = 0;     // publications so far (strictly increasing)
+  std::uint64_t step = 0;         // integration steps since the last reset
+  double time_s = 0.0;            // simulated time
+  RunState run_state = RunState::Starting;
+  double time_acceleration = 1.0;
+  Freezes freezes;
+  // The full state (as RigidBodyState, in plain arrays so the snapshot is trivially copyable).
+  std::array<double, 3> pos_ecef_m{};
+  std::array<double, 4> att_ecef_wxyz{1.0, 0.0, 0.0, 0.0};
+  std::array<double, 3> vel_body_mps{};
+  std::array<double, 3> omega_body_rps{};
+  TrajectoryPoint sample{};       // position, velocities, attitude, air data
+  Controls controls;              // the inputs of the last step
+  InstrumentData instruments;
+  Telemetry telemetry;
+  Fault fault;
+};
+
+}  // namespace fdm::rt

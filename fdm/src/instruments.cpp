@@ -1,0 +1,59 @@
+#include "fdm/instruments.h"
+
+#include <cmath>
+
+namespace fdm {
+namespace {
+constexpr double kGamma = 1.4;
+constexpr double kG0 = 9.80665;
+
+// Impact pressure q_c over static pressure p at Mach M.
+double impact_over_static(double m) {
+  if (m <= 1.0) return std::pow(1.0 + 0.5 * (kGamma - 1.0) * m * m, kGamma / (kGamma - 1.0)) - 1.0;
+  // Rayleigh pitot formula (normal shock ahead of the probe), TR-1135 eq. 100.
+  const double a = std::pow(0.5 * (kGamma + 1.0) * m * m, kGamma / (kGamma - 1.0));
+  const double b = std::pow((kGamma + 1.0) / (2.0 * kGamma * m * m - (kGamma - 1.0)), 1.0 / (kGamma - 1.0));
+  return a * b - 1.0;
+}
+}  // namespace
+
+double calibrated_airspeed_mps(double mach, double p) {
+  const double qc = impact_over_static(mach) * p;
+  // The airspeed that gives the same impact pressure at sea-level standard conditions: explicit
+  // below Mach 1, a bounded bisection (60 halvings, 1e-16 relative) above.
+  const double ratio = qc / Atmosphere::kSeaLevelPressure_Pa;
+  double m0 = std::sqrt(2.0 / (kGamma - 1.0) * (std::pow(ratio + 1.0, (kGamma - 1.0) / kGamma) - 1.0));
+  if (m0 > 1.0) {
+    double lo = 1.0, hi = 50.0;
+    for (int i = 0; i < 60; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (impact_over_static(mid) < ratio ? lo : hi) = mid;
+    }
+    m0 = 0.5 * (lo + hi);
+  }
+  return m0 * Atmosphere::kSeaLevelSpeedOfSound_mps;
+}
+
+InstrumentData instrument_data(const Simulation& sim) {
+  const FlightConditions c = sim.conditions();
+  InstrumentData d;
+  d.true_airspeed_mps = c.tas_mps;
+  d.static_pressure_Pa = c.air.pressure_Pa;
+  d.indicated_airspeed_mps = calibrated_airspeed_mps(c.mach, c.air.pressure_Pa);
+  d.pressure_altitude_m = Atmosphere::pressure_altitude_m(c.air.pressure_Pa);
+  d.vertical_speed_mps = -c.vel_ned_mps.z();
+  // Heading rate from the Earth-relative body rates (spec 2.27, third row).
+  const EulerAngles e = euler_from_dcm(c.T_body_from_ned);
+  const Eigen::Vector3d& w = c.omega_air_body_rps;
+  const double cos_theta = std::cos(e.pitch_rad);
+  d.turn_rate_rps = std::abs(cos_theta) > 1e-6
+                        ? (w.y() * std::sin(e.roll_rad) + w.z() * std::cos(e.roll_rad)) / cos_theta
+                        : 0.0;
+  // Specific force: the applied (non-gravitational) force per unit mass, what accelerometers feel.
+  const Eigen::Vector3d specific = sim.vehicle().forces(c).force_body_N / sim.vehicle().mass().mass_kg;
+  d.slip_mps2 = specific.y();
+  d.load_factor = -specific.z() / kG0;
+  return d;
+}
+
+}  // namespace fdm

@@ -1,0 +1,249 @@
+#include "fdm/rt/runtime.h"
+
+#include <pthread.h>
+#include <sched.h>
+#include <sys/prctl.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+namespace fdm::rt {
+namespace {
+
+int catch_up_steps(const RuntimeConfig& c, double step_s) {
+  return std::max(1, static_cast<int>(std::floor(c.max_lag_s / step_s + 1e-9)));
+}
+
+void name_fault(Fault& f, const char* what, int axis) {
+  std::snprintf(f.variable.data(), f.variable.size(), "%s.%c", what, "xyzw"[axis]);
+}
+
+// The first non-finite or diverging component of the state, or nullopt.
+bool find_fault(const RigidBodyState& s, const RuntimeConfig& c, Fault& f) {
+  auto check = [&](const Eigen::Vector3d& v, const char* what, double limit) {
+    for (int i = 0; i < 3; ++i)
+      if (!std::isfinite(v[i]) || std::abs(v[i]) > limit) {
+        name_fault(f, what, i);
+        f.value = v[i];
+        return true;
+      }
+    return false;
+  };
+  const Eigen::Vector4d q = s.att_ecef.coeffs();  // x, y, z, w
+  for (int i = 0; i < 4; ++i)
+    if (!std::isfinite(q[i])) {
+      name_fault(f, "att_ecef", i);
+      f.value = q[i];
+      return true;
+    }
+  return check(s.pos_ecef_m, "pos_ecef_m", 1.0e9) || check(s.vel_body_mps, "vel_body_mps", c.max_speed_mps) ||
+         check(s.omega_body_rps, "omega_body_rps", c.max_rate_rps);
+}
+
+std::int64_t seconds_to_ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
+
+}  // namespace
+
+Runtime::Runtime(Simulation sim, RuntimeConfig config, Clock* clock)
+    : sim_(std::move(sim)),
+      config_(std::move(config)),
+      clock_(clock ? *clock : monotonic_),
+      pacer_(sim_.step_s(), catch_up_steps(config_, sim_.step_s())),
+      commands_(config_.command_capacity) {
+  if (config_.sample_capacity > 0) samples_ = std::make_unique<SpscRing<TrajectoryPoint>>(config_.sample_capacity);
+  if (config_.sample_every_steps == 0) config_.sample_every_steps = 1;
+  if (!config_.log) config_.log = [](std::string_view line) { std::fprintf(stderr, "%.*s\n", int(line.size()), line.data()); };
+  publish();  // readers see the initial state before the thread starts
+}
+
+Runtime::~Runtime() { stop(); }
+
+void Runtime::start() {
+  if (!thread_.joinable()) thread_ = std::thread([this] { run(); });
+}
+
+void Runtime::stop() {
+  if (!thread_.joinable()) return;
+  while (!send(Command::shutdown())) std::this_thread::yield();
+  thread_.join();
+}
+
+void Runtime::join() {
+  if (thread_.joinable()) thread_.join();
+}
+
+bool Runtime::send(Command c) { return commands_.push(std::move(c)); }
+
+void Runtime::choose_scheduling() {
+  if (config_.realtime_priority) {
+    sched_param sp{};
+    sp.sched_priority = config_.fifo_priority;
+    const int err = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
+    if (err == 0) {
+      config_.log("flightsim FDM thread: SCHED_FIFO priority " + std::to_string(config_.fifo_priority));
+      return;
+    }
+    prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
+    config_.log(std::string("flightsim FDM thread: SCHED_OTHER with 1 ns timer slack (SCHED_FIFO refused: ") +
+                std::strerror(err) + ")");
+    return;
+  }
+  prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
+  config_.log("flightsim FDM thread: SCHED_OTHER with 1 ns timer slack (real-time priority not requested)");
+}
+
+void Runtime::run() {
+  choose_scheduling();
+  state_ = RunState::Running;
+  pacer_.start(clock_.now_ns());
+  publish();
+  const std::int64_t max_sleep_ns = seconds_to_ns(config_.max_sleep_s);
+  while (!shutdown_) {
+    while (auto c = commands_.pop()) {
+      apply(*c);
+      if (shutdown_) break;
+    }
+    if (shutdown_) break;
+    const std::int64_t now = clock_.now_ns();
+    std::int64_t wake = now + max_sleep_ns;
+    if (state_ == RunState::Running) {
+      run_due_steps();
+      wake = std::min(wake, pacer_.next_deadline_ns());
+    }
+    clock_.sleep_until(wake);
+  }
+  state_ = RunState::Stopped;
+  publish();
+}
+
+void Runtime::apply(Command& c) {
+  switch (c.kind) {
+    case Command::Kind::Pause:
+      if (state_ == RunState::Running) state_ = RunState::Paused;
+      break;
+    case Command::Kind::Resume:
+      if (state_ == RunState::Paused) {
+        state_ = RunState::Running;
+        pacer_.start(clock_.now_ns());  // no catch-up for the time spent paused
+      }
+      break;
+    case Command::Kind::Reset:
+      sim_.reset();
+      fault_ = Fault{};
+      if (state_ == RunState::Faulted) state_ = RunState::Running;
+      pacer_.start(clock_.now_ns());
+      break;
+    case Command::Kind::Reposition:
+      sim_.reposition(c.initial);
+      fault_ = Fault{};
+      if (state_ == RunState::Faulted) state_ = RunState::Running;
+      pacer_.start(clock_.now_ns());
+      break;
+    case Command::Kind::SetTimeAcceleration:
+      if (c.value >= 0.25 && c.value <= 16.0)
+        pacer_.set_time_acceleration(c.value, clock_.now_ns());
+      else
+        ++telemetry_.rejected_commands;
+      break;
+    case Command::Kind::SetFreezes:
+      freezes_ = c.freezes;
+      break;
+    case Command::Kind::ChangeVehicle:
+      // Rare and not on the hot path: the old vehicle may be freed here.
+      if (c.vehicle)
+        sim_.change_vehicle(std::move(c.vehicle));
+      else
+        ++telemetry_.rejected_commands;
+      break;
+    case Command::Kind::Shutdown:
+      shutdown_ = true;
+      break;
+  }
+  publish();
+}
+
+void Runtime::run_due_steps() {
+  const Pacer::Plan plan = pacer_.plan(clock_.now_ns());
+  if (plan.steps == 0) return;
+  ++telemetry_.cycles;
+  telemetry_.catch_up_steps += static_cast<std::uint64_t>(plan.steps - 1);
+  telemetry_.dropped_steps += static_cast<std::uint64_t>(plan.dropped);
+  lateness_hist_.record(plan.lateness_ns);
+  for (int i = 0; i < plan.steps; ++i) {
+    const std::int64_t t0 = clock_.now_ns();
+    const bool ok = integrate_one();
+    const std::int64_t dt = clock_.now_ns() - t0;
+    compute_hist_.record(dt);
+    telemetry_.step_compute_last_ns = dt;
+    if (!ok) break;
+    if (config_.end_step != 0 && sim_.step_count() >= config_.end_step) {
+      shutdown_ = true;
+      break;
+    }
+  }
+  publish();
+}
+
+bool Runtime::integrate_one() {
+  const Controls inputs = inputs_.load();  // one consistent set for the whole step
+  const RigidBodyState before = sim_.state();
+  sim_.step(inputs);
+  Fault f;
+  if (find_fault(sim_.state(), config_, f)) {
+    sim_.set_state(before);  // keep the last good state
+    f.active = true;
+    f.time_s = sim_.time_s() - sim_.step_s();
+    f.step = sim_.step_count() - 1;
+    f.inputs = inputs;
+    fault_ = f;
+    state_ = RunState::Faulted;
+    return false;
+  }
+  if (freezes_.position || freezes_.attitude) {
+    RigidBodyState s = sim_.state();
+    if (freezes_.position) s.pos_ecef_m = before.pos_ecef_m;
+    if (freezes_.attitude) {
+      s.att_ecef = before.att_ecef;
+      s.omega_body_rps = before.omega_body_rps;
+    }
+    sim_.set_state(s);
+  }
+  if (samples_ && sim_.step_count() % config_.sample_every_steps == 0 && !samples_->push(sample(sim_)))
+    ++telemetry_.sample_overruns;
+  return true;
+}
+
+void Runtime::publish() {
+  Snapshot s;
+  s.sequence = ++published_;
+  s.step = sim_.step_count();
+  s.time_s = sim_.time_s();
+  s.run_state = state_;
+  s.time_acceleration = pacer_.time_acceleration();
+  s.freezes = freezes_;
+  const RigidBodyState& st = sim_.state();
+  for (int i = 0; i < 3; ++i) {
+    s.pos_ecef_m[i] = st.pos_ecef_m[i];
+    s.vel_body_mps[i] = st.vel_body_mps[i];
+    s.omega_body_rps[i] = st.omega_body_rps[i];
+  }
+  s.att_ecef_wxyz = {st.att_ecef.w(), st.att_ecef.x(), st.att_ecef.y(), st.att_ecef.z()};
+  s.sample = sample(sim_);
+  s.controls = sim_.controls();
+  s.instruments = instrument_data(sim_);
+  Telemetry& t = telemetry_;
+  t.step_compute_p50_ns = compute_hist_.percentile(0.5);
+  t.step_compute_p99_ns = compute_hist_.percentile(0.99);
+  t.step_compute_max_ns = compute_hist_.max();
+  t.lateness_p50_ns = lateness_hist_.percentile(0.5);
+  t.lateness_p99_ns = lateness_hist_.percentile(0.99);
+  t.lateness_max_ns = lateness_hist_.max();
+  s.telemetry = t;
+  s.fault = fault_;
+  snapshot_.store(s);
+}
+
+}  // namespace fdm::rt
