@@ -21,6 +21,15 @@ add_executable(fdm_tests ${FDM_TEST_SOURCES})
 target_link_libraries(fdm_tests PRIVATE test_support fdm GTest::gtest_main flightsim_options)
 gtest_discover_tests(fdm_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "fdm")
 
+# The real-time runtime: pacing with an injected clock, the lock-free channels, the FDM thread
+# (tests/rt/*.cpp). Also run under the tsan preset.
+file(GLOB RT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rt/*.cpp)
+if(RT_TEST_SOURCES)
+  add_executable(rt_tests ${RT_TEST_SOURCES})
+  target_link_libraries(rt_tests PRIVATE test_support fdm_rt GTest::gtest_main flightsim_options)
+  gtest_discover_tests(rt_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "rt" TIMEOUT 120)
+endif()
+
 # The command-line interface (tests/cli/*.cpp).
 file(GLOB CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(cli_tests ${CLI_TEST_SOURCES})
