@@ -1,1 +1,10 @@
-# bench
+# Google Benchmark programs (docs/performance.md). Timing lives here, never in the tests.
+find_package(benchmark REQUIRED)
+
+add_executable(flightsim_bench
+  bench_atmosphere.cpp
+  bench_geodesy.cpp
+  bench_rk4.cpp
+  bench_fdm.cpp)
+target_link_libraries(flightsim_bench PRIVATE fdm benchmark::benchmark_main flightsim_options)
+target_compile_definitions(flightsim_bench PRIVATE FLIGHTSIM_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
