@@ -86,9 +86,24 @@ std::unique_ptr<ForceModel> read_constant_coefficient_body(const XmlDocument& do
   return std::make_unique<ConstantCoefficientBody>(c);
 }
 
+Limits read_limits(const XmlDocument& doc, const XmlElement& e) {
+  doc.allow_only(e, {"max_load_factor", "min_load_factor", "never_exceed_speed"});
+  Limits l;
+  l.max_load_factor = doc.optional_child_number(e, "max_load_factor", Quantity::Dimensionless);
+  l.min_load_factor = doc.optional_child_number(e, "min_load_factor", Quantity::Dimensionless);
+  l.never_exceed_ias_mps = doc.optional_child_number(e, "never_exceed_speed", Quantity::Velocity);
+  if (l.max_load_factor && !(*l.max_load_factor > 0.0))
+    doc.fail(doc.child(e, "max_load_factor"), "a positive load factor", std::to_string(*l.max_load_factor));
+  if (l.min_load_factor && !(*l.min_load_factor < 0.0))
+    doc.fail(doc.child(e, "min_load_factor"), "a negative load factor", std::to_string(*l.min_load_factor));
+  if (l.never_exceed_ias_mps && !(*l.never_exceed_ias_mps > 0.0))
+    doc.fail(doc.child(e, "never_exceed_speed"), "a positive airspeed", std::to_string(*l.never_exceed_ias_mps));
+  return l;
+}
+
 std::shared_ptr<const Vehicle> read_vehicle(const XmlDocument& doc) {
   const XmlElement& root = doc.root("vehicle");
-  doc.allow_only(root, {"description", "mass_properties", "aerodynamics"});
+  doc.allow_only(root, {"description", "mass_properties", "aerodynamics", "limits"});
   const std::string name = doc.attribute(root, "name");
 
   const XmlElement& mp = doc.child(root, "mass_properties");
@@ -103,9 +118,11 @@ std::shared_ptr<const Vehicle> read_vehicle(const XmlDocument& doc) {
     for (const XmlElement* b : doc.children(*aero, "constant_coefficient_body"))
       models.push_back(read_constant_coefficient_body(doc, *b));
   }
+  const XmlElement* limits = doc.optional_child(root, "limits");
+  const Limits l = limits ? read_limits(doc, *limits) : Limits{};
   std::shared_ptr<const Vehicle> vehicle;
   try {
-    vehicle = std::make_shared<const Vehicle>(name, std::move(elements), std::move(models));
+    vehicle = std::make_shared<const Vehicle>(name, std::move(elements), std::move(models), l);
   } catch (const std::invalid_argument& err) {
     doc.fail(mp, "a physical mass distribution", err.what());
   }

@@ -234,6 +234,7 @@ void Runtime::publish() {
   s.sample = sample(sim_);
   s.controls = sim_.controls();
   s.instruments = instrument_data(sim_);
+  check_limits(s.instruments);
   Telemetry& t = telemetry_;
   t.step_compute_p50_ns = compute_hist_.percentile(0.5);
   t.step_compute_p99_ns = compute_hist_.percentile(0.99);
@@ -243,7 +244,27 @@ void Runtime::publish() {
   t.lateness_max_ns = lateness_hist_.max();
   s.telemetry = t;
   s.fault = fault_;
+  s.event_count = event_count_;
+  s.recent_events = recent_events_;
   snapshot_.store(s);
+}
+
+void Runtime::raise(EventKind kind, double value, double limit) {
+  recent_events_[event_count_ % kRecentEvents] = Event{kind, sim_.time_s(), value, limit};
+  ++event_count_;
+}
+
+void Runtime::check_limits(const InstrumentData& d) {
+  const Limits& l = sim_.vehicle().limits();
+  auto edge = [&](bool exceeded, bool& active, EventKind kind, double value, double limit) {
+    if (exceeded && !active) raise(kind, value, limit);
+    active = exceeded;
+  };
+  if (l.max_load_factor) edge(d.load_factor > *l.max_load_factor, over_g_, EventKind::OverG, d.load_factor, *l.max_load_factor);
+  if (l.min_load_factor) edge(d.load_factor < *l.min_load_factor, under_g_, EventKind::UnderG, d.load_factor, *l.min_load_factor);
+  if (l.never_exceed_ias_mps)
+    edge(d.indicated_airspeed_mps > *l.never_exceed_ias_mps, overspeed_, EventKind::Overspeed,
+         d.indicated_airspeed_mps, *l.never_exceed_ias_mps);
 }
 
 }  // namespace fdm::rt

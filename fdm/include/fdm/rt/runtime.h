@@ -87,6 +87,8 @@ class Runtime {
   void run_due_steps();
   bool integrate_one();  // false on a fault
   void publish();
+  void check_limits(const InstrumentData& d);
+  void raise(EventKind kind, double value, double limit);
 
   Simulation sim_;
   RuntimeConfig config_;
@@ -106,6 +108,9 @@ class Runtime {
   Telemetry telemetry_;
   LatencyHistogram compute_hist_, lateness_hist_;
   std::uint64_t published_ = 0;
+  std::uint64_t event_count_ = 0;
+  std::array<Event, kRecentEvents> recent_events_{};
+  bool over_g_ = false, under_g_ = false, overspeed_ = false;  // edge detection
   bool shutdown_ = false;
 };
 

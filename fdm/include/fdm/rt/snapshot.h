@@ -33,6 +33,17 @@ struct Fault {
   Controls inputs;                   // the inputs of the failed step
 };
 
+/// A crash condition, reported once when a limit of the vehicle is first exceeded (and again
+/// after the state has come back within it). Ground impact joins these with the landing gear.
+enum class EventKind : std::uint8_t { OverG, UnderG, Overspeed };
+struct Event {
+  EventKind kind = EventKind::OverG;
+  double time_s = 0.0;
+  double value = 0.0;  // load factor [g] or indicated airspeed [m/s]
+  double limit = 0.0;
+};
+inline constexpr std::size_t kRecentEvents = 8;
+
 /// Freezes: what stays fixed while time goes on.
 struct Freezes {
   bool position = false;
@@ -57,6 +68,8 @@ struct Snapshot {
   InstrumentData instruments;
   Telemetry telemetry;
   Fault fault;
+  std::uint64_t event_count = 0;                       // events since the runtime started
+  std::array<Event, kRecentEvents> recent_events{};    // event n is at (n - 1) % kRecentEvents
 };
 
 }  // namespace fdm::rt
