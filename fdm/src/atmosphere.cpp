@@ -74,7 +74,7 @@ AtmosphereState Atmosphere::at_geopotential(double h) const {
   s.density_kg_m3 = s.pressure_Pa * kM0 / (kRstar * s.temperature_K);             // (2.41)
   s.speed_of_sound_mps = std::sqrt(kGamma * kRstar * s.temperature_K / kM0);      // (2.42)
   s.dynamic_viscosity_Pa_s =
-      kSutherlandBeta * std::pow(s.temperature_K, 1.5) / (s.temperature_K + kSutherlandS);  // (2.43)
+      kSutherlandBeta * s.temperature_K * std::sqrt(s.temperature_K) / (s.temperature_K + kSutherlandS);  // (2.43)
   s.kinematic_viscosity_m2_s = s.dynamic_viscosity_Pa_s / s.density_kg_m3;      // (2.44)
   return s;
 }

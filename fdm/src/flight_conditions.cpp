@@ -5,19 +5,17 @@ namespace fdm {
 FlightConditions flight_conditions(const RigidBodyState& s, const Environment& env, const Controls& controls) {
   FlightConditions c;
   c.controls = controls;
-  c.position = env.earth.ellipsoid.to_geodetic(s.pos_ecef_m);
-  const Eigen::Matrix3d T_ned_from_ecef =
-      Ellipsoid::dcm_ned_from_ecef(c.position.latitude_rad, c.position.longitude_rad);
-  const Eigen::Matrix3d T_ecef_from_body = s.att_ecef.normalized().toRotationMatrix();
-  c.T_body_from_ned = (T_ned_from_ecef * T_ecef_from_body).transpose();
+  c.position = env.earth.ellipsoid.to_geodetic_trig(s.pos_ecef_m);
+  const Eigen::Matrix3d T_ned_from_ecef = Ellipsoid::dcm_ned_from_ecef(c.position);
+  c.T_ecef_from_body = s.att_ecef.normalized().toRotationMatrix();
+  c.T_body_from_ned = (T_ned_from_ecef * c.T_ecef_from_body).transpose();
   c.vel_ned_mps = c.T_body_from_ned.transpose() * s.vel_body_mps;
   c.wind_ned_mps = env.wind.wind_ned_mps(c.position.height_m);
   c.vel_air_body_mps = s.vel_body_mps - c.T_body_from_ned * c.wind_ned_mps;
-  c.omega_air_body_rps = omega_body_wrt_earth(s, env.earth);
+  c.omega_air_body_rps = s.omega_body_rps - c.T_ecef_from_body.transpose() * env.earth.omega_ecef_rps();
   c.omega_inertial_body_rps = s.omega_body_rps;
   c.air = env.atmosphere.at_geometric(c.position.height_m);
   c.tas_mps = c.vel_air_body_mps.norm();
-  c.angles = aero_angles(c.vel_air_body_mps);
   c.mach = c.tas_mps / c.air.speed_of_sound_mps;
   c.dynamic_pressure_Pa = 0.5 * c.air.density_kg_m3 * c.tas_mps * c.tas_mps;
   return c;

@@ -28,7 +28,17 @@ Eigen::Vector3d Ellipsoid::to_ecef(const Geodetic& g) const {
           (n * (1.0 - e2_) + g.height_m) * sl};                // (1.9)
 }
 
-Geodetic Ellipsoid::to_geodetic(const Eigen::Vector3d& p) const {
+Geodetic GeodeticTrig::geodetic() const {
+  Geodetic g;
+  g.latitude_rad = std::atan2(sin_lat, cos_lat);
+  g.longitude_rad = longitude_from(sin_lon, cos_lon);
+  g.height_m = height_m;
+  return g;
+}
+
+Geodetic Ellipsoid::to_geodetic(const Eigen::Vector3d& p) const { return to_geodetic_trig(p).geodetic(); }
+
+GeodeticTrig Ellipsoid::to_geodetic_trig(const Eigen::Vector3d& p) const {
   const double x = p.x(), y = p.y(), z = p.z();
   const double r2 = x * x + y * y;
   const double r = std::sqrt(r2);                                // (1.10)
@@ -45,21 +55,26 @@ Geodetic Ellipsoid::to_geodetic(const Eigen::Vector3d& p) const {
                        0.5 * P * r2;
   const double r0 = -(P * e2_ * r) / (1.0 + Q) + std::sqrt(std::max(r0_sq, 0.0));  // (1.20)
   const double U0 = r - e2_ * r0;                                // (1.21)
-  const double U = std::hypot(U0, z);                            // (1.22)
+  const double U = std::sqrt(U0 * U0 + z * z);                   // (1.22); no std::hypot: no overflow here, and it is 3x slower
   const double V = std::sqrt(U0 * U0 + (1.0 - e2_) * z * z);     // (1.23)
   const double Z0 = b_ * b_ * z / (a_ * V);                      // (1.24)
-  Geodetic g;
+  GeodeticTrig g;
   g.height_m = U * (1.0 - b_ * b_ / (a_ * V));                   // (1.25)
-  g.latitude_rad = std::atan2(z + ep2_ * Z0, r);                 // (1.26), atan2 so the poles work
-  g.longitude_rad = longitude_from(y, x);                        // (1.27), atan2 for all quadrants
+  const double zn = z + ep2_ * Z0;                               // (1.26): tan(phi) = zn / r
+  const double n = std::sqrt(zn * zn + r2);
+  g.sin_lat = zn / n;
+  g.cos_lat = r / n;
+  if (r > 0.0) {                                                 // (1.27): tan(lambda) = y / x
+    g.sin_lon = y / r;
+    g.cos_lon = x / r;
+  }  // on the axis the longitude is undefined: 0
   return g;
 }
 
-Geodetic Ellipsoid::to_geodetic_near_centre(const Eigen::Vector3d& p) const {
+GeodeticTrig Ellipsoid::to_geodetic_near_centre(const Eigen::Vector3d& p) const {
   // Only reachable within ~53 km of the centre (G <= 0). Fixed-point iteration on latitude.
   const double r = std::hypot(p.x(), p.y());
-  Geodetic g;
-  g.longitude_rad = longitude_from(p.y(), p.x());
+  const double lon = longitude_from(p.y(), p.x());
   double lat = std::atan2(p.z(), r * (1.0 - e2_));
   for (int i = 0; i < 8; ++i) {
     const double n = a_ / std::sqrt(1.0 - e2_ * std::sin(lat) * std::sin(lat));
@@ -67,14 +82,26 @@ Geodetic Ellipsoid::to_geodetic_near_centre(const Eigen::Vector3d& p) const {
   }
   const double sl = std::sin(lat), cl = std::cos(lat);
   const double n = a_ / std::sqrt(1.0 - e2_ * sl * sl);
-  g.latitude_rad = lat;
+  GeodeticTrig g;
   g.height_m = r * cl + p.z() * sl - n * (1.0 - e2_ * sl * sl);
+  g.sin_lat = sl;
+  g.cos_lat = cl;
+  g.sin_lon = std::sin(lon);
+  g.cos_lon = std::cos(lon);
   return g;
 }
 
 Eigen::Matrix3d Ellipsoid::dcm_ned_from_ecef(double lat, double lon) {
-  const double sl = std::sin(lat), cl = std::cos(lat);
-  const double so = std::sin(lon), co = std::cos(lon);
+  GeodeticTrig g;
+  g.sin_lat = std::sin(lat);
+  g.cos_lat = std::cos(lat);
+  g.sin_lon = std::sin(lon);
+  g.cos_lon = std::cos(lon);
+  return dcm_ned_from_ecef(g);
+}
+
+Eigen::Matrix3d Ellipsoid::dcm_ned_from_ecef(const GeodeticTrig& g) {
+  const double sl = g.sin_lat, cl = g.cos_lat, so = g.sin_lon, co = g.cos_lon;
   Eigen::Matrix3d T;
   T << -sl * co, -sl * so, cl,
        -so, co, 0.0,

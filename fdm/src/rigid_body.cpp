@@ -35,8 +35,12 @@ Eigen::Vector3d omega_body_wrt_earth(const RigidBodyState& s, const EarthModel& 
 
 RigidBodyDerivative rigid_body_derivative(const RigidBodyState& s, const MassProperties& mass,
                                           const ForcesMoments& applied, const EarthModel& earth) {
-  const Eigen::Quaterniond q = s.att_ecef.normalized();
-  const Eigen::Matrix3d T_ecef_from_body = q.toRotationMatrix();
+  return rigid_body_derivative(s, s.att_ecef.normalized().toRotationMatrix(), mass, applied, earth);
+}
+
+RigidBodyDerivative rigid_body_derivative(const RigidBodyState& s, const Eigen::Matrix3d& T_ecef_from_body,
+                                          const MassProperties& mass, const ForcesMoments& applied,
+                                          const EarthModel& earth) {
   const Eigen::Matrix3d T_body_from_ecef = T_ecef_from_body.transpose();
 
   const Eigen::Vector3d& v = s.vel_body_mps;

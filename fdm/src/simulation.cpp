@@ -52,7 +52,7 @@ void Simulation::change_vehicle(std::shared_ptr<const Vehicle> vehicle) {
 
 RigidBodyDerivative Simulation::derivative(const RigidBodyState& s, const Controls& controls) const {
   const FlightConditions c = flight_conditions(s, env_, controls);
-  return rigid_body_derivative(s, vehicle_->mass(), vehicle_->forces(c), env_.earth);
+  return rigid_body_derivative(s, c.T_ecef_from_body, vehicle_->mass(), vehicle_->forces(c), env_.earth);
 }
 
 void Simulation::step(const Controls& controls) {

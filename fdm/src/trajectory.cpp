@@ -13,9 +13,10 @@ TrajectoryPoint sample(const Simulation& sim) {
   const EulerAngles e = euler_from_dcm(c.T_body_from_ned);
   TrajectoryPoint p{};
   p.time_s = sim.time_s();
-  p.latitude_deg = c.position.latitude_rad * kDeg;
-  p.longitude_deg = c.position.longitude_rad * kDeg;
-  p.altitude_m = c.position.height_m;
+  const Geodetic g = c.position.geodetic();
+  p.latitude_deg = g.latitude_rad * kDeg;
+  p.longitude_deg = g.longitude_rad * kDeg;
+  p.altitude_m = g.height_m;
   p.x_ecef_m = s.pos_ecef_m.x();
   p.y_ecef_m = s.pos_ecef_m.y();
   p.z_ecef_m = s.pos_ecef_m.z();
@@ -30,8 +31,9 @@ TrajectoryPoint sample(const Simulation& sim) {
   p.q_dps = s.omega_body_rps.y() * kDeg;
   p.r_dps = s.omega_body_rps.z() * kDeg;
   p.tas_mps = c.tas_mps;
-  p.alpha_deg = c.angles.alpha_rad * kDeg;
-  p.beta_deg = c.angles.beta_rad * kDeg;
+  const AeroAngles a = c.angles();
+  p.alpha_deg = a.alpha_rad * kDeg;
+  p.beta_deg = a.beta_rad * kDeg;
   p.mach = c.mach;
   p.dynamic_pressure_Pa = c.dynamic_pressure_Pa;
   p.density_kg_m3 = c.air.density_kg_m3;

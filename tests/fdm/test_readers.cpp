@@ -184,8 +184,8 @@ TEST(ScenarioReader, AirspeedStartFliesAtThatAirspeedInTheWind) {
   const fdm::RigidBodyState st = fdm::initial_state(s.initial, env);
   const fdm::FlightConditions c = fdm::flight_conditions(st, env);
   EXPECT_NEAR(c.tas_mps, 100.0 * 1852.0 / 3600.0, 1e-9);
-  EXPECT_NEAR(c.angles.alpha_rad, 4.0 * 3.14159265358979323846 / 180.0, 1e-12);
-  EXPECT_NEAR(c.angles.beta_rad, 0.0, 1e-12);
+  EXPECT_NEAR(c.angles().alpha_rad, 4.0 * 3.14159265358979323846 / 180.0, 1e-12);
+  EXPECT_NEAR(c.angles().beta_rad, 0.0, 1e-12);
   // At 1000 ft the wind is 20 kt toward the east: the ground speed is the airspeed plus the wind.
   EXPECT_NEAR((c.vel_ned_mps - c.T_body_from_ned.transpose() * c.vel_air_body_mps).y(), 20.0 * 1852.0 / 3600.0, 1e-6);
 }

@@ -13,8 +13,13 @@
 namespace fdm {
 
 struct FlightConditions {
+  /// Angle of attack and sideslip of the whole body (components with their own local flow, like
+  /// half-wings, compute their own). On demand: most force models never need them.
+  AeroAngles angles() const { return aero_angles(vel_air_body_mps); }
+
   Controls controls;                      // the pilot's inputs of this step
-  Geodetic position;
+  GeodeticTrig position;                  // height and the trig of latitude and longitude
+  Eigen::Matrix3d T_ecef_from_body;       // of the normalized attitude quaternion
   Eigen::Matrix3d T_body_from_ned;
   Eigen::Vector3d vel_ned_mps;            // relative to the Earth
   Eigen::Vector3d wind_ned_mps;
@@ -23,7 +28,6 @@ struct FlightConditions {
   Eigen::Vector3d omega_inertial_body_rps;  // body rate relative to inertial space
   AtmosphereState air;
   double tas_mps = 0.0;
-  AeroAngles angles;
   double mach = 0.0;
   double dynamic_pressure_Pa = 0.0;
 };

@@ -10,6 +10,13 @@ struct Geodetic {
   double height_m = 0.0;       // height above the ellipsoid along its normal
 };
 
+/// A geodetic position as height and the trigonometric functions of latitude and longitude.
+struct GeodeticTrig {
+  double height_m = 0.0;
+  double sin_lat = 0.0, cos_lat = 1.0, sin_lon = 0.0, cos_lon = 1.0;
+  Geodetic geodetic() const;  // the angles, by atan2
+};
+
 class Ellipsoid {
  public:
   /// a: equatorial radius [m]; flattening f = (a - b) / a (0 for a sphere).
@@ -27,11 +34,17 @@ class Ellipsoid {
   /// a few Newton-like fixed-point iterations (Bowring), which no vehicle will ever need.
   Geodetic to_geodetic(const Eigen::Vector3d& r_ecef_m) const;
 
+  /// The same as height and the sines and cosines of latitude and longitude, taken from the
+  /// quantities the inversion already has: what the NED frame and the atmosphere need, without
+  /// the two atan2 calls that only a display of the angles needs (this is on the FDM's hot path).
+  GeodeticTrig to_geodetic_trig(const Eigen::Vector3d& r_ecef_m) const;
+
   /// Passive rotation T_ned_from_ecef at a geodetic latitude and longitude.
   static Eigen::Matrix3d dcm_ned_from_ecef(double latitude_rad, double longitude_rad);
+  static Eigen::Matrix3d dcm_ned_from_ecef(const GeodeticTrig& g);
 
  private:
-  Geodetic to_geodetic_near_centre(const Eigen::Vector3d& r) const;
+  GeodeticTrig to_geodetic_near_centre(const Eigen::Vector3d& r) const;
   double a_, b_, e2_, ep2_;
 };
 

@@ -58,6 +58,11 @@ RigidBodyDerivative rk4_slope(const RigidBodyDerivative& k1, const RigidBodyDeri
 /// The state derivative: (2.25) for u, v, w, p, q, r and the kinematics (2.26), (2.28) in ECEF.
 RigidBodyDerivative rigid_body_derivative(const RigidBodyState& s, const MassProperties& mass,
                                           const ForcesMoments& applied, const EarthModel& earth);
+/// The same, given the attitude matrix T_ecef_from_body of the normalized quaternion (computed
+/// once per evaluation by flight_conditions).
+RigidBodyDerivative rigid_body_derivative(const RigidBodyState& s, const Eigen::Matrix3d& T_ecef_from_body,
+                                          const MassProperties& mass, const ForcesMoments& applied,
+                                          const EarthModel& earth);
 
 /// Angular velocity of the body relative to the Earth, body axes.
 Eigen::Vector3d omega_body_wrt_earth(const RigidBodyState& s, const EarthModel& earth);
