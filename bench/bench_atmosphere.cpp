@@ -1,22 +1,16 @@
 // One US76 atmosphere evaluation (fdm/atmosphere.h).
 #include <benchmark/benchmark.h>
 
+#include "input_ring.h"
+
 #include <random>
 #include <vector>
 
 #include "fdm/atmosphere.h"
 
 namespace {
-constexpr std::size_t kRing = 1024;  // inputs cycled through; a power of two: index with i & (kRing - 1)
-
-// A ring of pseudo-random inputs, so nothing is constant-folded and branches see a real spread.
-std::vector<double> uniform_ring(double lo, double hi, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> d(lo, hi);
-  std::vector<double> v(kRing);
-  for (double& x : v) x = d(rng);
-  return v;
-}
+using flightsim::bench::kRing;
+using flightsim::bench::uniform_ring;
 
 void run(benchmark::State& state, double lo_m, double hi_m) {
   const std::vector<double> h = uniform_ring(lo_m, hi_m, 1);

@@ -2,6 +2,8 @@
 // aerodynamic coefficient table will add to each derivative evaluation.
 #include <benchmark/benchmark.h>
 
+#include "input_ring.h"
+
 #include <cmath>
 #include <random>
 #include <vector>
@@ -9,16 +11,8 @@
 #include "fdm/table.h"
 
 namespace {
-constexpr std::size_t kRing = 1024;  // inputs cycled through; a power of two: index with i & (kRing - 1)
-
-// A ring of pseudo-random inputs, so nothing is constant-folded and branches see a real spread.
-std::vector<double> uniform_ring(double lo, double hi, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> d(lo, hi);
-  std::vector<double> v(kRing);
-  for (double& x : v) x = d(rng);
-  return v;
-}
+using flightsim::bench::kRing;
+using flightsim::bench::uniform_ring;
 
 constexpr std::size_t kN = 50;
 

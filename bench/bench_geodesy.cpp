@@ -1,6 +1,8 @@
 // WGS-84 geodetic <-> ECEF (fdm/geodesy.h); ECEF -> geodetic is Zhu's closed form.
 #include <benchmark/benchmark.h>
 
+#include "input_ring.h"
+
 #include <numbers>
 #include <random>
 #include <vector>
@@ -8,16 +10,8 @@
 #include "fdm/geodesy.h"
 
 namespace {
-constexpr std::size_t kRing = 1024;  // inputs cycled through; a power of two: index with i & (kRing - 1)
-
-// A ring of pseudo-random inputs, so nothing is constant-folded and branches see a real spread.
-std::vector<double> uniform_ring(double lo, double hi, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> d(lo, hi);
-  std::vector<double> v(kRing);
-  for (double& x : v) x = d(rng);
-  return v;
-}
+using flightsim::bench::kRing;
+using flightsim::bench::uniform_ring;
 
 constexpr double kPi = std::numbers::pi;
 

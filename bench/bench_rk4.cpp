@@ -4,6 +4,8 @@
 // rigid_body_derivative.
 #include <benchmark/benchmark.h>
 
+#include "input_ring.h"
+
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -17,7 +19,7 @@
 #include "fdm/vehicle_reader.h"
 
 namespace {
-constexpr std::size_t kRing = 1024;  // states cycled through; a power of two
+using flightsim::bench::kRing;  // states cycled through
 
 // The scenario, its vehicle and a ring of states along its 30 s trajectory, loaded once.
 struct Brick {

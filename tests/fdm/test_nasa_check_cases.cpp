@@ -129,6 +129,17 @@ void expect_at_most(const std::map<std::string, double>& errors, const std::stri
   EXPECT_LE(e, tolerance) << scenario << " " << column;
 }
 
+// Euler angles and body rates within the given tolerances, and the altitude within 0.01 ft.
+void expect_attitude_and_rates(const std::map<std::string, double>& errors, const std::string& scenario,
+                               double euler_deg, double rates_dps) {
+  for (const char* c : {"eulerAngle_deg_Roll", "eulerAngle_deg_Pitch", "eulerAngle_deg_Yaw"})
+    expect_at_most(errors, scenario, c, euler_deg);
+  for (const char* c : {"bodyAngularRateWrtEi_deg_s_Roll", "bodyAngularRateWrtEi_deg_s_Pitch",
+                        "bodyAngularRateWrtEi_deg_s_Yaw"})
+    expect_at_most(errors, scenario, c, rates_dps);
+  expect_at_most(errors, scenario, "altitudeMsl_ft", 0.01);
+}
+
 void expect_within_spread(const std::string& scenario, const std::string& ref_file, const std::string& spread_file) {
   const auto errors = max_errors(run(scenario), CsvTable::read(nesc(ref_file)));
   const auto tolerances = spread(CsvTable::read(nesc(spread_file)));
@@ -159,12 +170,7 @@ TEST(NasaCheckCase, Case02TumblingBrickNoDamping) {
   const auto errors = max_errors(ours, CsvTable::read(nesc("case02_Atmos_02_sim_01_ref.csv")));
   // The figures: Euler angles within 0.01 deg and body rates within 0.005 deg/s (the
   // agreement of sim_06 with sim_01; sim_01 and sim_04 agree to 1e-9 deg).
-  for (const char* c : {"eulerAngle_deg_Roll", "eulerAngle_deg_Pitch", "eulerAngle_deg_Yaw"})
-    expect_at_most(errors, "atmos_02.xml", c, 0.01);
-  for (const char* c : {"bodyAngularRateWrtEi_deg_s_Roll", "bodyAngularRateWrtEi_deg_s_Pitch",
-                        "bodyAngularRateWrtEi_deg_s_Yaw"})
-    expect_at_most(errors, "atmos_02.xml", c, 0.005);
-  expect_at_most(errors, "atmos_02.xml", "altitudeMsl_ft", 0.01);
+  expect_attitude_and_rates(errors, "atmos_02.xml", 0.01, 0.005);
 }
 
 TEST(NasaCheckCase, Case02ConservesRotationalEnergyAndAngularMomentum) {
@@ -190,12 +196,7 @@ TEST(NasaCheckCase, Case03TumblingBrickWithDamping) {
   // 04, 05 and 06 agree on body rates to 0.004 deg/s and on Euler angles to 0.09 deg; we hold
   // ourselves to that agreement, tighter than the README's suggested 0.01 deg/s and 0.2 deg.
   const auto errors = max_errors(run("atmos_03.xml"), CsvTable::read(nesc("case03_Atmos_03_sim_04_ref.csv")));
-  for (const char* c : {"eulerAngle_deg_Roll", "eulerAngle_deg_Pitch", "eulerAngle_deg_Yaw"})
-    expect_at_most(errors, "atmos_03.xml", c, 0.09);
-  for (const char* c : {"bodyAngularRateWrtEi_deg_s_Roll", "bodyAngularRateWrtEi_deg_s_Pitch",
-                        "bodyAngularRateWrtEi_deg_s_Yaw"})
-    expect_at_most(errors, "atmos_03.xml", c, 0.004);
-  expect_at_most(errors, "atmos_03.xml", "altitudeMsl_ft", 0.01);
+  expect_attitude_and_rates(errors, "atmos_03.xml", 0.09, 0.004);
 }
 
 TEST(NasaCheckCase, Case06SphereWithDrag) {
