@@ -20,14 +20,14 @@ void read_environment(const XmlDocument& doc, const XmlElement& e, Scenario& s) 
   doc.allow_only(e, {"isa_offset", "wind"});
   s.isa_offset_K = doc.optional_child_number(e, "isa_offset", Quantity::TemperatureDifference).value_or(0.0);
   if (std::abs(s.isa_offset_K) > 100.0)
-    doc.fail(doc.child(e, "isa_offset"), "an ISA offset within +-100 K", std::to_string(s.isa_offset_K) + " K");
+    doc.fail(doc.child(e, "isa_offset"), "an ISA offset within +-100 K", format_number(s.isa_offset_K) + " K");
   if (const XmlElement* w = doc.optional_child(e, "wind")) {
     doc.allow_only(*w, {"layer"});
     for (const XmlElement* l : doc.children(*w, "layer")) {
       doc.allow_only(*l, {"altitude", "velocity_ned"});
       const double h = doc.child_number(*l, "altitude", Quantity::Length);
       if (!s.wind_layers.empty() && !(h > s.wind_layers.back().altitude_m))
-        doc.fail(*l, "a layer above the previous one", "altitude " + std::to_string(h) + " m");
+        doc.fail(*l, "a layer above the previous one", "altitude " + format_number(h) + " m");
       s.wind_layers.push_back({h, doc.vector3(doc.child(*l, "velocity_ned"), Quantity::Velocity)});
     }
     if (s.wind_layers.empty()) doc.fail(*w, "at least one <layer>", "none");
@@ -40,11 +40,11 @@ void read_initial_state(const XmlDocument& doc, const XmlElement& e, InitialCond
   constexpr double half_pi = 1.5707963267948966;
   ic.position.latitude_rad = doc.child_number(e, "latitude", Quantity::Angle);
   if (std::abs(ic.position.latitude_rad) > half_pi)
-    doc.fail(doc.child(e, "latitude"), "a latitude within +-90 deg", std::to_string(ic.position.latitude_rad) + " rad");
+    doc.fail(doc.child(e, "latitude"), "a latitude within +-90 deg", format_number(ic.position.latitude_rad) + " rad");
   ic.position.longitude_rad = doc.child_number(e, "longitude", Quantity::Angle);
   ic.position.height_m = doc.child_number(e, "altitude", Quantity::Length);
   if (ic.position.height_m < -1.0e4 || ic.position.height_m > 1.0e6)
-    doc.fail(doc.child(e, "altitude"), "an altitude between -10 km and 1000 km", std::to_string(ic.position.height_m) + " m");
+    doc.fail(doc.child(e, "altitude"), "an altitude between -10 km and 1000 km", format_number(ic.position.height_m) + " m");
 
   const XmlElement* ned = doc.optional_child(e, "velocity_ned");
   const XmlElement* tas = doc.optional_child(e, "airspeed");
@@ -67,7 +67,7 @@ void read_initial_state(const XmlDocument& doc, const XmlElement& e, InitialCond
   ic.attitude.pitch_rad = doc.child_number(att, "pitch", Quantity::Angle);
   ic.attitude.heading_rad = doc.child_number(att, "heading", Quantity::Angle);
   if (std::abs(ic.attitude.pitch_rad) > half_pi)
-    doc.fail(doc.child(att, "pitch"), "a pitch angle within +-90 deg", std::to_string(ic.attitude.pitch_rad) + " rad");
+    doc.fail(doc.child(att, "pitch"), "a pitch angle within +-90 deg", format_number(ic.attitude.pitch_rad) + " rad");
   ic.omega_body_rps = doc.vector3(doc.child(e, "body_rates"), Quantity::AngularRate);
 }
 
@@ -77,14 +77,14 @@ void read_run(const XmlDocument& doc, const XmlElement& e, Scenario& s) {
   s.step_s = doc.child_number(e, "step", Quantity::Time);
   s.output_interval_s = doc.child_number(e, "output_interval", Quantity::Time);
   if (!(s.step_s >= 1e-6 && s.step_s <= 1.0))
-    doc.fail(doc.child(e, "step"), "an integration step between 1 us and 1 s", std::to_string(s.step_s) + " s");
+    doc.fail(doc.child(e, "step"), "an integration step between 1 us and 1 s", format_number(s.step_s) + " s");
   if (!(s.duration_s >= 0.0 && s.duration_s <= 1.0e6))
-    doc.fail(doc.child(e, "duration"), "a duration between 0 and 1e6 s", std::to_string(s.duration_s) + " s");
+    doc.fail(doc.child(e, "duration"), "a duration between 0 and 1e6 s", format_number(s.duration_s) + " s");
   if (s.duration_s > 0.0 && !whole_ratio(s.duration_s, s.step_s))
-    doc.fail(doc.child(e, "duration"), "a whole number of integration steps", std::to_string(s.duration_s / s.step_s));
+    doc.fail(doc.child(e, "duration"), "a whole number of integration steps", format_number(s.duration_s / s.step_s) + " steps");
   if (!whole_ratio(s.output_interval_s, s.step_s))
-    doc.fail(doc.child(e, "output_interval"), "a whole number (>= 1) of integration steps",
-             std::to_string(s.output_interval_s / s.step_s));
+    doc.fail(doc.child(e, "output_interval"), "a whole number (1 to 1e15) of integration steps",
+             format_number(s.output_interval_s / s.step_s) + " steps");
 }
 
 Scenario read_scenario(const XmlDocument& doc) {

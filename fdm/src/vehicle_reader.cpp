@@ -1,7 +1,6 @@
 #include "fdm/vehicle_reader.h"
 
 #include <cmath>
-#include <sstream>
 
 #include <Eigen/Eigenvalues>
 
@@ -10,12 +9,6 @@
 
 namespace fdm {
 namespace {
-
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 Eigen::Matrix3d read_inertia(const XmlDocument& doc, const XmlElement& e) {
   doc.allow_only(e, {"ixx", "iyy", "izz", "ixy", "ixz", "iyz"});
@@ -42,7 +35,7 @@ Eigen::Matrix3d read_inertia(const XmlDocument& doc, const XmlElement& e) {
   const double tol = 1e-9 * p.cwiseAbs().sum();
   if (p[0] + p[1] < p[2] - tol)
     doc.fail(e, "a physical inertia tensor (positive semi-definite, principal moments satisfying the triangle inequality)",
-             "principal moments " + num(p[0]) + ", " + num(p[1]) + ", " + num(p[2]) + " kg*m2");
+             "principal moments " + format_number(p[0]) + ", " + format_number(p[1]) + ", " + format_number(p[2]) + " kg*m2");
   return tensor;
 }
 
@@ -51,13 +44,13 @@ MassElement read_mass_element(const XmlDocument& doc, const XmlElement& e) {
   MassElement m;
   m.name = doc.attribute(e, "name");
   m.mass_kg = doc.child_number(e, "mass", Quantity::Mass);
-  if (!(m.mass_kg > 0.0)) doc.fail(doc.child(e, "mass"), "a positive mass", std::to_string(m.mass_kg) + " kg");
+  if (!(m.mass_kg > 0.0)) doc.fail(doc.child(e, "mass"), "a positive mass", format_number(m.mass_kg) + " kg");
   m.cm_body_m = doc.vector3(doc.child(e, "cm"), Quantity::Length);
   if (const XmlElement* i = doc.optional_child(e, "inertia")) m.inertia_cm_kgm2 = read_inertia(doc, *i);
   // Finite inputs can still overflow in the first moment m r or in Steiner's term m r^2.
   if (!(m.mass_kg * m.cm_body_m).allFinite() || !inertia_about_origin(m).allFinite())
     doc.fail(e, "a mass element whose first moment and inertia about the body origin are finite",
-             "mass " + num(m.mass_kg) + " kg at " + num(m.cm_body_m.stableNorm()) + " m from the origin, which overflow");
+             "mass " + format_number(m.mass_kg) + " kg at " + format_number(m.cm_body_m.stableNorm()) + " m from the origin, which overflow");
   return m;
 }
 
@@ -93,11 +86,11 @@ Limits read_limits(const XmlDocument& doc, const XmlElement& e) {
   l.min_load_factor = doc.optional_child_number(e, "min_load_factor", Quantity::Dimensionless);
   l.never_exceed_ias_mps = doc.optional_child_number(e, "never_exceed_speed", Quantity::Velocity);
   if (l.max_load_factor && !(*l.max_load_factor > 0.0))
-    doc.fail(doc.child(e, "max_load_factor"), "a positive load factor", std::to_string(*l.max_load_factor));
+    doc.fail(doc.child(e, "max_load_factor"), "a positive load factor", format_number(*l.max_load_factor));
   if (l.min_load_factor && !(*l.min_load_factor < 0.0))
-    doc.fail(doc.child(e, "min_load_factor"), "a negative load factor", std::to_string(*l.min_load_factor));
+    doc.fail(doc.child(e, "min_load_factor"), "a negative load factor", format_number(*l.min_load_factor));
   if (l.never_exceed_ias_mps && !(*l.never_exceed_ias_mps > 0.0))
-    doc.fail(doc.child(e, "never_exceed_speed"), "a positive airspeed", std::to_string(*l.never_exceed_ias_mps));
+    doc.fail(doc.child(e, "never_exceed_speed"), "a positive airspeed", format_number(*l.never_exceed_ias_mps));
   return l;
 }
 
@@ -130,7 +123,7 @@ std::shared_ptr<const Vehicle> read_vehicle(const XmlDocument& doc) {
   const MassProperties& p = vehicle->mass();
   if (!std::isfinite(p.mass_kg) || !p.first_moment_kgm.allFinite() || !p.inertia_kgm2.allFinite())
     doc.fail(mp, "a mass distribution with finite totals",
-             "totals that overflow (total mass " + num(p.mass_kg) + " kg)");
+             "totals that overflow (total mass " + format_number(p.mass_kg) + " kg)");
   if (!p.generalized_mass_inverse.allFinite())
     doc.fail(mp, "a mass distribution with an invertible generalized mass matrix", "one too close to singular");
   return vehicle;

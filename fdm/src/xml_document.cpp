@@ -30,6 +30,13 @@ std::string join(const std::vector<std::string>& v) {
 
 }  // namespace
 
+std::string format_number(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
 XmlDocument::XmlDocument(std::filesystem::path file) : path_(std::move(file)) {
   std::ifstream in(path_, std::ios::binary);
   if (!in) throw FileError(path_, 0, "", "a readable file", "none (" + std::string(std::strerror(errno)) + ")");

@@ -18,6 +18,10 @@ namespace fdm {
 
 using XmlElement = tinyxml2::XMLElement;
 
+/// A number for an error message: up to 10 significant digits, exponent when needed (1e-300 is
+/// not "0.000000" as std::to_string would have it).
+std::string format_number(double v);
+
 class XmlDocument {
  public:
   /// Parses a file; throws FileError if it cannot be read or is not well-formed XML.

@@ -1,0 +1,27 @@
+<?xml version="1.0"?>
+<!-- NASA TM-2015-218675 (NESC-RP-12-00770) atmospheric check case 09: sphere launched eastward along the equator.
+     Initial conditions from the t = 0 row of the NESC reference trajectory. -->
+<scenario name="NASA check case 09: sphere launched eastward along the equator">
+  <vehicle file="../../aircraft/nasa_sphere/aircraft.xml"/>
+  <earth model="wgs84_rotating"/>
+  <environment>
+    <isa_offset unit="K">0</isa_offset>
+  </environment>
+  <initial_state>
+    <latitude unit="deg">0</latitude>
+    <longitude unit="deg">0</longitude>
+    <altitude unit="ft">0</altitude>
+    <velocity_ned unit="ft/s">0 999.999998322 -999.999998322</velocity_ned>
+    <attitude unit="deg">
+      <roll>0</roll>
+      <pitch>0</pitch>
+      <heading>90</heading>
+    </attitude>
+    <body_rates unit="deg/s">0 -0.004178073999995741 0</body_rates>
+  </initial_state>
+  <run>
+    <duration unit="s">30</duration>
+    <step unit="s">0.01</step>
+    <output_interval unit="s">0.1</output_interval>
+  </run>
+</scenario>
