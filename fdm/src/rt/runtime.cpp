@@ -21,7 +21,10 @@ void name_fault(Fault& f, const char* what, int axis) {
   std::snprintf(f.variable.data(), f.variable.size(), "%s.%c", what, "xyzw"[axis]);
 }
 
-// The first non-finite or diverging component of the state, or nullopt.
+// The first non-finite or diverging component of the state, or nullopt. The velocity and the
+// body rate are checked first: forces and moments act on them, and attitude and position are
+// their integrals, so a bad force or moment (a NaN) shows in all four by the end of an RK4 step
+// and the fault should name the variable it acted on, not one it spread to.
 bool find_fault(const RigidBodyState& s, const RuntimeConfig& c, Fault& f) {
   auto check = [&](const Eigen::Vector3d& v, const char* what, double limit) {
     for (int i = 0; i < 3; ++i)
@@ -32,6 +35,8 @@ bool find_fault(const RigidBodyState& s, const RuntimeConfig& c, Fault& f) {
       }
     return false;
   };
+  if (check(s.vel_body_mps, "vel_body_mps", c.max_speed_mps) || check(s.omega_body_rps, "omega_body_rps", c.max_rate_rps))
+    return true;
   const Eigen::Vector4d q = s.att_ecef.coeffs();  // x, y, z, w
   for (int i = 0; i < 4; ++i)
     if (!std::isfinite(q[i])) {
@@ -39,8 +44,7 @@ bool find_fault(const RigidBodyState& s, const RuntimeConfig& c, Fault& f) {
       f.value = q[i];
       return true;
     }
-  return check(s.pos_ecef_m, "pos_ecef_m", 1.0e9) || check(s.vel_body_mps, "vel_body_mps", c.max_speed_mps) ||
-         check(s.omega_body_rps, "omega_body_rps", c.max_rate_rps);
+  return check(s.pos_ecef_m, "pos_ecef_m", 1.0e9);
 }
 
 std::int64_t seconds_to_ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
@@ -67,7 +71,9 @@ void Runtime::start() {
 
 void Runtime::stop() {
   if (!thread_.joinable()) return;
-  while (!send(Command::shutdown())) std::this_thread::yield();
+  // A full queue is normally emptied by the thread within one sleep; but once the thread has
+  // ended by itself (end_step) nothing pops any more, and the Shutdown is not needed.
+  while (!finished_.load(std::memory_order_acquire) && !send(Command::shutdown())) std::this_thread::yield();
   thread_.join();
 }
 
@@ -117,6 +123,7 @@ void Runtime::run() {
   }
   state_ = RunState::Stopped;
   publish();
+  finished_.store(true, std::memory_order_release);
 }
 
 void Runtime::apply(Command& c) {
@@ -195,8 +202,8 @@ bool Runtime::integrate_one() {
   if (find_fault(sim_.state(), config_, f)) {
     sim_.set_state(before);  // keep the last good state
     f.active = true;
-    f.time_s = sim_.time_s() - sim_.step_s();
-    f.step = sim_.step_count() - 1;
+    f.step = sim_.step_count() - 1;  // the simulation counted the failed step; the state is of the one before
+    f.time_s = static_cast<double>(f.step) * sim_.step_s();  // as Simulation::time_s(), exactly
     f.inputs = inputs;
     fault_ = f;
     state_ = RunState::Faulted;
@@ -219,8 +226,11 @@ bool Runtime::integrate_one() {
 void Runtime::publish() {
   Snapshot s;
   s.sequence = ++published_;
-  s.step = sim_.step_count();
-  s.time_s = sim_.time_s();
+  // After a fault the simulation holds the last good state but has counted the failed step:
+  // the snapshot gives the step and time of the state it carries (the fault's).
+  const bool faulted = fault_.active;
+  s.step = faulted ? fault_.step : sim_.step_count();
+  s.time_s = faulted ? fault_.time_s : sim_.time_s();
   s.run_state = state_;
   s.time_acceleration = pacer_.time_acceleration();
   s.freezes = freezes_;
@@ -232,6 +242,7 @@ void Runtime::publish() {
   }
   s.att_ecef_wxyz = {st.att_ecef.w(), st.att_ecef.x(), st.att_ecef.y(), st.att_ecef.z()};
   s.sample = sample(sim_);
+  s.sample.time_s = s.time_s;
   s.controls = sim_.controls();
   s.instruments = instrument_data(sim_);
   check_limits(s.instruments);

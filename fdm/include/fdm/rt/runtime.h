@@ -100,6 +100,7 @@ class Runtime {
   Seqlock<Snapshot> snapshot_;
   std::unique_ptr<SpscRing<TrajectoryPoint>> samples_;
   std::thread thread_;
+  std::atomic<bool> finished_{false};  // set by the thread as its last act (for stop())
 
   // Owned by the FDM thread only.
   RunState state_ = RunState::Starting;

@@ -3,10 +3,14 @@
 //
 // The writer bumps a sequence counter to odd, stores the value, bumps it to even. A reader copies
 // the value between two loads of the counter and retries when it saw an odd or changed counter,
-// so it never returns a torn value. The value is stored as relaxed atomic 64-bit words with
-// acquire/release fences around them (Boehm, "Can seqlocks get along with programming language
-// memory models?", MSPC 2012), so the copy is race-free in the C++ memory model and clean under
-// ThreadSanitizer. T must be trivially copyable.
+// so it never returns a torn value. The value is stored as atomic 64-bit words, each written with
+// release and read with acquire ordering (Boehm, "Can seqlocks get along with programming language
+// memory models?", MSPC 2012): a reader that sees any word of a newer store is then guaranteed to
+// see the counter changed. No stand-alone fences: ThreadSanitizer does not model
+// std::atomic_thread_fence (GCC rejects it under -fsanitize=thread), whereas it checks these
+// per-word orderings, so the copy is race-free in the C++ memory model and verifiably so under
+// TSan. On x86-64 a release store and an acquire load are plain moves: the same code as relaxed.
+// T must be trivially copyable.
 #include <array>
 #include <atomic>
 #include <cstdint>
@@ -30,8 +34,8 @@ class Seqlock {
     std::memcpy(words.data(), &value, sizeof(T));
     const std::uint64_t s = seq_.load(std::memory_order_relaxed);
     seq_.store(s + 1, std::memory_order_relaxed);
-    std::atomic_thread_fence(std::memory_order_release);
-    for (std::size_t i = 0; i < kWords; ++i) data_[i].store(words[i], std::memory_order_relaxed);
+    // Release on every word: a reader that acquires one of them also sees the odd count above.
+    for (std::size_t i = 0; i < kWords; ++i) data_[i].store(words[i], std::memory_order_release);
     seq_.store(s + 2, std::memory_order_release);
   }
 
@@ -41,8 +45,9 @@ class Seqlock {
     for (;;) {
       const std::uint64_t s0 = seq_.load(std::memory_order_acquire);
       if (s0 & 1u) continue;
-      for (std::size_t i = 0; i < kWords; ++i) words[i] = data_[i].load(std::memory_order_relaxed);
-      std::atomic_thread_fence(std::memory_order_acquire);
+      // Acquire on every word: the second load of the counter cannot move above them, and it
+      // sees at least the odd count of any store whose word was read.
+      for (std::size_t i = 0; i < kWords; ++i) words[i] = data_[i].load(std::memory_order_acquire);
       if (seq_.load(std::memory_order_relaxed) == s0) break;
     }
     T value;
