@@ -390,3 +390,47 @@ TEST(RuntimeFakeClock, StopReturnsAfterTheThreadEndedByItselfEvenWithAFullQueue)
 }
 
 }  // namespace
+
+namespace {
+
+TEST(RuntimeFakeClock, SeveralStepsPerFrameGiveTheSameStatesWithFewerWakeUps) {
+  // A 10 ms step in a 50 ms frame: five steps per wake-up. The states must be those of the
+  // offline run (framing changes when steps run, never what they compute), and the thread must
+  // wake up once per frame: 100 steps in 20 cycles.
+  constexpr std::uint64_t kEnd = 100;
+  FakeClock clock(kStart);
+  fdm::rt::RuntimeConfig cfg = config(kEnd);
+  cfg.frame_s = 5 * kStep;
+  cfg.max_sleep_s = cfg.frame_s;
+  Runtime rt(simulation(pitch_vehicle()), cfg, &clock);
+  rt.start();
+  rt.join();
+  fdm::Simulation offline = simulation(pitch_vehicle());
+  for (std::uint64_t i = 0; i < kEnd; ++i) offline.step();
+  EXPECT_TRUE(same_state(rt.simulation().state(), offline.state()));
+  EXPECT_EQ(rt.snapshot().telemetry.cycles, kEnd / 5);
+  EXPECT_EQ(rt.snapshot().step, kEnd);
+}
+
+TEST(RuntimeFakeClock, AFrameThatIsNotAWholeNumberOfStepsIsRejected) {
+  FakeClock clock(kStart);
+  fdm::rt::RuntimeConfig cfg = config(10);
+  cfg.frame_s = 2.5 * kStep;
+  EXPECT_THROW(Runtime(simulation(pitch_vehicle()), cfg, &clock), std::invalid_argument);
+}
+
+TEST(RuntimeFakeClock, ARuntimeCanBeStartedAgainAfterItStopped) {
+  // end_step counts from the last reset: a second start finds the step count at the end already,
+  // runs one more step and stops again; the thread must really run (step 11), not exit at once.
+  FakeClock clock(kStart);
+  Runtime rt(simulation(pitch_vehicle()), config(10), &clock);
+  rt.start();
+  rt.join();
+  ASSERT_EQ(rt.snapshot().step, 10u);
+  rt.start();
+  rt.join();
+  EXPECT_EQ(rt.snapshot().step, 11u);
+  EXPECT_EQ(rt.snapshot().run_state, RunState::Stopped);
+}
+
+}  // namespace

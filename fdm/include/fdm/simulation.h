@@ -38,6 +38,11 @@ class Simulation {
   void reset();
   /// Replaces the state; time goes on.
   void set_state(const RigidBodyState& s) { state_ = s; }
+  /// Puts back an earlier state and its step count (to keep the last good state after a fault).
+  void rewind_to(const RigidBodyState& s, std::uint64_t step_count) {
+    state_ = s;
+    step_count_ = step_count;
+  }
   /// New initial conditions (a reposition): the state starts there, and reset() returns there.
   void reposition(const InitialConditions& ic);
   /// Another vehicle in the same place and motion (the mass properties change, the state stays).

@@ -8,13 +8,24 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 
 namespace fdm::rt {
 namespace {
 
-int catch_up_steps(const RuntimeConfig& c, double step_s) {
-  return std::max(1, static_cast<int>(std::floor(c.max_lag_s / step_s + 1e-9)));
+// Integration steps per cycle: frame_s / step_s, which must be a whole number.
+int steps_per_frame(const RuntimeConfig& c, double step_s) {
+  if (c.frame_s == 0.0) return 1;
+  const double k = std::round(c.frame_s / step_s);
+  if (!(k >= 1.0) || std::abs(c.frame_s / step_s - k) > 1e-9 * k || k > 1e6)
+    throw std::invalid_argument("runtime: the frame must be a whole number of integration steps");
+  return static_cast<int>(k);
+}
+
+// The catch-up bound in frames: as many as fit in max_lag_s of simulated time, at least one.
+int catch_up_frames(const RuntimeConfig& c, double frame_s) {
+  return std::max(1, static_cast<int>(std::floor(c.max_lag_s / frame_s + 1e-9)));
 }
 
 void name_fault(Fault& f, const char* what, int axis) {
@@ -55,7 +66,8 @@ Runtime::Runtime(Simulation sim, RuntimeConfig config, Clock* clock)
     : sim_(std::move(sim)),
       config_(std::move(config)),
       clock_(clock ? *clock : monotonic_),
-      pacer_(sim_.step_s(), catch_up_steps(config_, sim_.step_s())),
+      steps_per_frame_(steps_per_frame(config_, sim_.step_s())),
+      pacer_(sim_.step_s() * steps_per_frame_, catch_up_frames(config_, sim_.step_s() * steps_per_frame_)),
       commands_(config_.command_capacity) {
   if (config_.sample_capacity > 0) samples_ = std::make_unique<SpscRing<TrajectoryPoint>>(config_.sample_capacity);
   if (config_.sample_every_steps == 0) config_.sample_every_steps = 1;
@@ -66,7 +78,10 @@ Runtime::Runtime(Simulation sim, RuntimeConfig config, Clock* clock)
 Runtime::~Runtime() { stop(); }
 
 void Runtime::start() {
-  if (!thread_.joinable()) thread_ = std::thread([this] { run(); });
+  if (thread_.joinable()) return;
+  shutdown_ = false;  // a runtime may be started again after stop()
+  finished_.store(false, std::memory_order_relaxed);
+  thread_ = std::thread([this] { run(); });
 }
 
 void Runtime::stop() {
@@ -108,15 +123,18 @@ void Runtime::run() {
   publish();
   const std::int64_t max_sleep_ns = seconds_to_ns(config_.max_sleep_s);
   while (!shutdown_) {
-    while (auto c = commands_.pop()) {
+    // At most one queue's worth per cycle, so a flood of commands cannot stop the stepping.
+    for (std::size_t n = 0; n < commands_.capacity() && !shutdown_; ++n) {
+      auto c = commands_.pop();
+      if (!c) break;
       apply(*c);
-      if (shutdown_) break;
     }
     if (shutdown_) break;
     const std::int64_t now = clock_.now_ns();
     std::int64_t wake = now + max_sleep_ns;
     if (state_ == RunState::Running) {
       run_due_steps();
+      if (shutdown_) break;  // reached end_step: no need to sleep again
       wake = std::min(wake, pacer_.next_deadline_ns());
     }
     clock_.sleep_until(wake);
@@ -175,11 +193,13 @@ void Runtime::apply(Command& c) {
 void Runtime::run_due_steps() {
   const Pacer::Plan plan = pacer_.plan(clock_.now_ns());
   if (plan.steps == 0) return;
+  const auto k = static_cast<std::uint64_t>(steps_per_frame_);
   ++telemetry_.cycles;
-  telemetry_.catch_up_steps += static_cast<std::uint64_t>(plan.steps - 1);
-  telemetry_.dropped_steps += static_cast<std::uint64_t>(plan.dropped);
+  telemetry_.catch_up_steps += static_cast<std::uint64_t>(plan.steps - 1) * k;
+  telemetry_.dropped_steps += static_cast<std::uint64_t>(plan.dropped) * k;
   lateness_hist_.record(plan.lateness_ns);
-  for (int i = 0; i < plan.steps; ++i) {
+  const int steps = plan.steps * steps_per_frame_;
+  for (int i = 0; i < steps; ++i) {
     const std::int64_t t0 = clock_.now_ns();
     const bool ok = integrate_one();
     const std::int64_t dt = clock_.now_ns() - t0;
@@ -197,13 +217,14 @@ void Runtime::run_due_steps() {
 bool Runtime::integrate_one() {
   const Controls inputs = inputs_.load();  // one consistent set for the whole step
   const RigidBodyState before = sim_.state();
+  const std::uint64_t before_step = sim_.step_count();
   sim_.step(inputs);
   Fault f;
   if (find_fault(sim_.state(), config_, f)) {
-    sim_.set_state(before);  // keep the last good state
+    sim_.rewind_to(before, before_step);  // keep the last good state, with its step and time
     f.active = true;
-    f.step = sim_.step_count() - 1;  // the simulation counted the failed step; the state is of the one before
-    f.time_s = static_cast<double>(f.step) * sim_.step_s();  // as Simulation::time_s(), exactly
+    f.step = before_step;
+    f.time_s = sim_.time_s();
     f.inputs = inputs;
     fault_ = f;
     state_ = RunState::Faulted;
@@ -226,11 +247,8 @@ bool Runtime::integrate_one() {
 void Runtime::publish() {
   Snapshot s;
   s.sequence = ++published_;
-  // After a fault the simulation holds the last good state but has counted the failed step:
-  // the snapshot gives the step and time of the state it carries (the fault's).
-  const bool faulted = fault_.active;
-  s.step = faulted ? fault_.step : sim_.step_count();
-  s.time_s = faulted ? fault_.time_s : sim_.time_s();
+  s.step = sim_.step_count();
+  s.time_s = sim_.time_s();
   s.run_state = state_;
   s.time_acceleration = pacer_.time_acceleration();
   s.freezes = freezes_;
@@ -242,7 +260,6 @@ void Runtime::publish() {
   }
   s.att_ecef_wxyz = {st.att_ecef.w(), st.att_ecef.x(), st.att_ecef.y(), st.att_ecef.z()};
   s.sample = sample(sim_);
-  s.sample.time_s = s.time_s;
   s.controls = sim_.controls();
   s.instruments = instrument_data(sim_);
   check_limits(s.instruments);

@@ -30,6 +30,10 @@
 namespace fdm::rt {
 
 struct RuntimeConfig {
+  /// Wall-clock period of one cycle of the thread, a whole multiple of the simulation's step;
+  /// 0 means one step per cycle. An aircraft that needs a small step (1 ms, say) runs several
+  /// steps per cycle (10 in a 10 ms frame) instead of waking up at 1 kHz.
+  double frame_s = 0.0;
   /// Catch-up bound: after a stall at most this much simulated time is run back to back; the
   /// rest is dropped and counted. Simulated time never lags the schedule by more.
   double max_lag_s = 0.05;
@@ -94,6 +98,7 @@ class Runtime {
   RuntimeConfig config_;
   MonotonicClock monotonic_;
   Clock& clock_;
+  int steps_per_frame_;
   Pacer pacer_;
   MpmcQueue<Command> commands_;
   Seqlock<Controls> inputs_;
