@@ -15,7 +15,14 @@ double longitude_from(double y, double x) {
 }  // namespace
 
 Ellipsoid::Ellipsoid(double a, double f)
-    : a_(a), b_(a * (1.0 - f)), e2_(f * (2.0 - f)), ep2_((a * a - b_ * b_) / (b_ * b_)) {}
+    : a_(a),
+      b_(a * (1.0 - f)),
+      e2_(f * (2.0 - f)),
+      ep2_((a * a - b_ * b_) / (b_ * b_)),
+      b2_(b_ * b_),
+      E2_(a * a - b_ * b_),
+      e4_(e2_ * e2_),
+      one_minus_e2_(1.0 - e2_) {}
 
 Ellipsoid Ellipsoid::wgs84() { return Ellipsoid(6378137.0, 1.0 / 298.257223563); }
 
@@ -39,34 +46,37 @@ Geodetic GeodeticTrig::geodetic() const {
 Geodetic Ellipsoid::to_geodetic(const Eigen::Vector3d& p) const { return to_geodetic_trig(p).geodetic(); }
 
 GeodeticTrig Ellipsoid::to_geodetic_trig(const Eigen::Vector3d& p) const {
+  // Zhu's closed form with its constants precomputed and each division done once (this runs
+  // four times per RK4 step).
   const double x = p.x(), y = p.y(), z = p.z();
-  const double r2 = x * x + y * y;
+  const double r2 = x * x + y * y, z2 = z * z;
   const double r = std::sqrt(r2);                                // (1.10)
-  const double E2 = a_ * a_ - b_ * b_;                           // (1.11)
-  const double F = 54.0 * b_ * b_ * z * z;                       // (1.13)
-  const double G = r2 + (1.0 - e2_) * z * z - e2_ * E2;          // (1.14)
+  const double F = 54.0 * b2_ * z2;                              // (1.13)
+  const double G = r2 + one_minus_e2_ * z2 - e2_ * E2_;          // (1.14), E2 of (1.11)
   if (G <= 0.0) return to_geodetic_near_centre(p);
-  const double C = e2_ * e2_ * F * r2 / (G * G * G);             // (1.15)
+  const double C = e4_ * F * r2 / (G * G * G);                   // (1.15)
   const double S = std::cbrt(1.0 + C + std::sqrt(C * C + 2.0 * C));  // (1.16)
   const double P0 = S + 1.0 / S + 1.0;                           // (1.17)
   const double P = F / (3.0 * P0 * P0 * G * G);                  // (1.18)
-  const double Q = std::sqrt(1.0 + 2.0 * e2_ * e2_ * P);         // (1.19)
-  const double r0_sq = 0.5 * a_ * a_ * (1.0 + 1.0 / Q) - P * (1.0 - e2_) * z * z / (Q * (1.0 + Q)) -
-                       0.5 * P * r2;
-  const double r0 = -(P * e2_ * r) / (1.0 + Q) + std::sqrt(std::max(r0_sq, 0.0));  // (1.20)
+  const double Q = std::sqrt(1.0 + 2.0 * e4_ * P);               // (1.19)
+  const double inv_Q = 1.0 / Q, inv_1pQ = 1.0 / (1.0 + Q);
+  const double r0_sq = 0.5 * a_ * a_ * (1.0 + inv_Q) - P * one_minus_e2_ * z2 * inv_Q * inv_1pQ - 0.5 * P * r2;
+  const double r0 = -P * e2_ * r * inv_1pQ + std::sqrt(std::max(r0_sq, 0.0));  // (1.20)
   const double U0 = r - e2_ * r0;                                // (1.21)
-  const double U = std::sqrt(U0 * U0 + z * z);                   // (1.22); no std::hypot: no overflow here, and it is 3x slower
-  const double V = std::sqrt(U0 * U0 + (1.0 - e2_) * z * z);     // (1.23)
-  const double Z0 = b_ * b_ * z / (a_ * V);                      // (1.24)
+  const double U = std::sqrt(U0 * U0 + z2);                      // (1.22); no std::hypot: no overflow here, and it is 3x slower
+  const double V = std::sqrt(U0 * U0 + one_minus_e2_ * z2);      // (1.23)
+  const double b2_over_aV = b2_ / (a_ * V);
+  const double Z0 = b2_over_aV * z;                              // (1.24)
   GeodeticTrig g;
-  g.height_m = U * (1.0 - b_ * b_ / (a_ * V));                   // (1.25)
+  g.height_m = U * (1.0 - b2_over_aV);                           // (1.25)
   const double zn = z + ep2_ * Z0;                               // (1.26): tan(phi) = zn / r
-  const double n = std::sqrt(zn * zn + r2);
-  g.sin_lat = zn / n;
-  g.cos_lat = r / n;
+  const double inv_n = 1.0 / std::sqrt(zn * zn + r2);
+  g.sin_lat = zn * inv_n;
+  g.cos_lat = r * inv_n;
   if (r > 0.0) {                                                 // (1.27): tan(lambda) = y / x
-    g.sin_lon = y / r;
-    g.cos_lon = x / r;
+    const double inv_r = 1.0 / r;
+    g.sin_lon = y * inv_r;
+    g.cos_lon = x * inv_r;
   }  // on the axis the longitude is undefined: 0
   return g;
 }

@@ -46,6 +46,7 @@ class Ellipsoid {
  private:
   GeodeticTrig to_geodetic_near_centre(const Eigen::Vector3d& r) const;
   double a_, b_, e2_, ep2_;
+  double b2_, E2_, e4_, one_minus_e2_;  // derived constants of Zhu's formulas
 };
 
 }  // namespace fdm
