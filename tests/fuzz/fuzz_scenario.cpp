@@ -11,16 +11,13 @@
 #include <filesystem>
 #include <string_view>
 
+#include "contract.h"
 #include "fdm/file_error.h"
 #include "fdm/scenario.h"
 
 namespace {
 
-[[noreturn]] void contract_violation(const char* what, std::string_view detail = {}) {
-  std::fprintf(stderr, "fuzz_scenario: contract violated: %s: %.*s\n", what, static_cast<int>(detail.size()),
-               detail.data());
-  std::abort();
-}
+using flightsim::fuzz::contract_violation;
 
 void check_finite(double v, const char* what) {
   if (!std::isfinite(v)) contract_violation("accepted a non-finite value", what);
@@ -63,13 +60,8 @@ void check_scenario(const fdm::Scenario& s) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const std::filesystem::path name = "fuzz/scenario.xml";
   const std::string_view xml(reinterpret_cast<const char*>(data), size);
-  try {
+  flightsim::fuzz::expect_value_or_file_error(name, [&] {
     check_scenario(fdm::parse_scenario(xml, name));
-  } catch (const fdm::FileError& e) {
-    const std::string_view msg = e.what();
-    if (msg.empty()) contract_violation("empty FileError message");
-    if (!msg.starts_with(name.string())) contract_violation("FileError message does not start with the file name", msg);
-    if (e.file() != name) contract_violation("FileError names another file", e.file().string());
-  }
+  });
   return 0;
 }

@@ -11,16 +11,13 @@
 #include <filesystem>
 #include <string_view>
 
+#include "contract.h"
 #include "fdm/file_error.h"
 #include "fdm/vehicle_reader.h"
 
 namespace {
 
-[[noreturn]] void contract_violation(const char* what, std::string_view detail = {}) {
-  std::fprintf(stderr, "fuzz_vehicle: contract violated: %s: %.*s\n", what, static_cast<int>(detail.size()),
-               detail.data());
-  std::abort();
-}
+using flightsim::fuzz::contract_violation;
 
 void check_vehicle(const fdm::Vehicle& v) {
   const fdm::MassProperties& m = v.mass();
@@ -49,15 +46,10 @@ void check_vehicle(const fdm::Vehicle& v) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const std::filesystem::path name = "fuzz/vehicle.xml";
   const std::string_view xml(reinterpret_cast<const char*>(data), size);
-  try {
+  flightsim::fuzz::expect_value_or_file_error(name, [&] {
     const auto v = fdm::parse_vehicle(xml, name);
     if (!v) contract_violation("parse_vehicle returned null");
     check_vehicle(*v);
-  } catch (const fdm::FileError& e) {
-    const std::string_view msg = e.what();
-    if (msg.empty()) contract_violation("empty FileError message");
-    if (!msg.starts_with(name.string())) contract_violation("FileError message does not start with the file name", msg);
-    if (e.file() != name) contract_violation("FileError names another file", e.file().string());
-  }
+  });
   return 0;
 }

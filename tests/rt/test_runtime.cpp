@@ -24,6 +24,7 @@
 #include "fdm/scenario.h"
 #include "fdm/vehicle_reader.h"
 #include "support/refdata.h"
+#include "test_bodies.h"
 
 namespace {
 
@@ -33,8 +34,12 @@ using fdm::rt::RunState;
 using fdm::rt::Runtime;
 using fdm::rt::Snapshot;
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-constexpr double kStep = 0.01;
+using flightsim::test::environment;
+using flightsim::test::kDeg;
+using flightsim::test::kStep;
+using flightsim::test::simulation;
+using flightsim::test::start_ic;
+using flightsim::test::vehicle;
 constexpr std::int64_t kPeriodNs = 10'000'000;  // kStep in ns
 constexpr auto kTimeout = 10s;  // for an effect that should come within milliseconds
 
@@ -96,39 +101,12 @@ class InputProbe final : public fdm::ForceModel {
   InputLog* log_;
 };
 
-std::shared_ptr<const fdm::Vehicle> vehicle(std::string name, double mass_kg,
-                                            std::vector<std::unique_ptr<fdm::ForceModel>> models = {}) {
-  fdm::MassElement e;
-  e.name = "body";
-  e.mass_kg = mass_kg;
-  e.inertia_cm_kgm2 = fdm::inertia_tensor(0.02, 0.065, 0.075, 0.001, -0.002, 0.0015);
-  return std::make_shared<const fdm::Vehicle>(std::move(name), std::vector<fdm::MassElement>{e}, std::move(models));
-}
-
 std::shared_ptr<const fdm::Vehicle> nan_vehicle() {
   std::vector<std::unique_ptr<fdm::ForceModel>> m;
   m.push_back(std::make_unique<NanAboveHalfThrottle>());
   return vehicle("nan above half throttle", 2.0, std::move(m));
 }
 
-// Flying and tumbling, so position, attitude and velocity all change every step.
-fdm::InitialConditions start_ic() {
-  fdm::InitialConditions ic;
-  ic.position = {35.0 * kDeg, -120.0 * kDeg, 3000.0};
-  ic.vel_ned_mps = {50.0, -20.0, -3.0};
-  ic.attitude = {10.0 * kDeg, 5.0 * kDeg, 30.0 * kDeg};
-  ic.omega_body_rps = Eigen::Vector3d(10.0, 20.0, 30.0) * kDeg;
-  return ic;
-}
-
-fdm::Environment environment() {
-  fdm::Environment env;  // WGS-84, rotating; standard atmosphere; no wind
-  return env;
-}
-
-fdm::Simulation simulation(std::shared_ptr<const fdm::Vehicle> v, const fdm::InitialConditions& ic = start_ic()) {
-  return fdm::Simulation(std::move(v), environment(), ic, kStep);
-}
 
 fdm::rt::RuntimeConfig config() {
   fdm::rt::RuntimeConfig c;

@@ -22,6 +22,7 @@
 #include "fdm/scenario.h"
 #include "fdm/vehicle_reader.h"
 #include "support/refdata.h"
+#include "test_bodies.h"
 
 namespace {
 
@@ -32,8 +33,11 @@ using fdm::rt::RunState;
 using fdm::rt::Runtime;
 using fdm::rt::Snapshot;
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-constexpr double kStep = 0.01;
+using flightsim::test::environment;
+using flightsim::test::kDeg;
+using flightsim::test::kStep;
+using flightsim::test::simulation;
+using flightsim::test::start_ic;
 constexpr std::int64_t kStart = 7'000 * kMs;  // an arbitrary origin of the fake clock
 constexpr std::int64_t kRunaway = 1'000'000 * kMs;  // a hook that sees this much time shuts down
 
@@ -59,38 +63,17 @@ class ConstantThrust final : public fdm::ForceModel {
 };
 
 std::shared_ptr<const fdm::Vehicle> vehicle(std::string name, double mass_kg, std::unique_ptr<fdm::ForceModel> model) {
-  fdm::MassElement e;
-  e.name = "body";
-  e.mass_kg = mass_kg;
-  e.inertia_cm_kgm2 = fdm::inertia_tensor(0.02, 0.065, 0.075, 0.001, -0.002, 0.0015);
   std::vector<std::unique_ptr<fdm::ForceModel>> models;
   models.push_back(std::move(model));
-  return std::make_shared<const fdm::Vehicle>(std::move(name), std::vector<fdm::MassElement>{e}, std::move(models));
+  return flightsim::test::vehicle(std::move(name), mass_kg, std::move(models));
 }
 std::shared_ptr<const fdm::Vehicle> pitch_vehicle() { return vehicle("pitch pushes", 2.0, std::make_unique<PitchPushes>()); }
 
-fdm::InitialConditions start_ic() {
-  fdm::InitialConditions ic;
-  ic.position = {35.0 * kDeg, -120.0 * kDeg, 3000.0};
-  ic.vel_ned_mps = {50.0, -20.0, -3.0};
-  ic.attitude = {10.0 * kDeg, 5.0 * kDeg, 30.0 * kDeg};
-  ic.omega_body_rps = Eigen::Vector3d(10.0, 20.0, 30.0) * kDeg;
-  return ic;
-}
 fdm::InitialConditions elsewhere_ic() {
   fdm::InitialConditions ic = start_ic();
   ic.position = {-33.9 * kDeg, 18.6 * kDeg, 1500.0};
   ic.vel_ned_mps = {0.0, 80.0, 0.0};
   return ic;
-}
-
-fdm::Environment environment() {
-  fdm::Environment env;  // WGS-84, rotating; standard atmosphere; no wind
-  return env;
-}
-
-fdm::Simulation simulation(std::shared_ptr<const fdm::Vehicle> v, const fdm::InitialConditions& ic = start_ic()) {
-  return fdm::Simulation(std::move(v), environment(), ic, kStep);
 }
 
 fdm::rt::RuntimeConfig config(std::uint64_t end_step) {
