@@ -1,6 +1,6 @@
-// NASA TM-2015-218675 (NESC-RP-12-00770) atmospheric six-degree-of-freedom check cases 1, 2, 3, 6,
-// 7, 8, 9 and 10. Each scenario in data/scenarios/nasa is run and its whole trajectory (every
-// 0.1 s) compared with the NESC reference simulation in ../shared/refdata/nesc_check_cases.
+// NASA TM-2015-218675 (NESC-RP-12-00770) atmospheric six-degree-of-freedom check cases 1 to 10.
+// Each scenario in data/scenarios/nasa is run and its whole trajectory (every 0.1 s) compared
+// with the NESC reference simulation in ../shared/refdata/nesc_check_cases.
 //
 // Tolerances: where the issue or the reference README gives one (cases 1, 2, 3) we use it. For the
 // other cases a variable may differ from the reference by the largest disagreement between the
@@ -140,11 +140,13 @@ void expect_attitude_and_rates(const std::map<std::string, double>& errors, cons
   expect_at_most(errors, scenario, "altitudeMsl_ft", 0.01);
 }
 
-void expect_within_spread(const std::string& scenario, const std::string& ref_file, const std::string& spread_file) {
+void expect_within_spread(const std::string& scenario, const std::string& ref_file, const std::string& spread_file,
+                          bool compare_euler_angles = true) {
   const auto errors = max_errors(run(scenario), CsvTable::read(nesc(ref_file)));
   const auto tolerances = spread(CsvTable::read(nesc(spread_file)));
   ASSERT_FALSE(errors.empty());
   for (const auto& v : variables()) {
+    if (v.angle && !compare_euler_angles) continue;
     const auto e = errors.find(v.column);
     const auto t = tolerances.find(v.column);
     if (e == errors.end() || t == tolerances.end()) continue;
@@ -197,6 +199,17 @@ TEST(NasaCheckCase, Case03TumblingBrickWithDamping) {
   // ourselves to that agreement, tighter than the README's suggested 0.01 deg/s and 0.2 deg.
   const auto errors = max_errors(run("atmos_03.xml"), CsvTable::read(nesc("case03_Atmos_03_sim_04_ref.csv")));
   expect_attitude_and_rates(errors, "atmos_03.xml", 0.09, 0.004);
+}
+
+// Cases 4 and 5 are informative in the reference (an 18 ft altitude spread of unknown cause). The
+// only reference trajectory is sim_02's, whose Euler angles follow another output convention
+// (in case 2 they differ from sim_01 and sim_04 by up to 3.7 deg while its rates agree to
+// 0.001 deg/s, reference README), so the attitude is compared through the body rates only.
+TEST(NasaCheckCase, Case04RoundNonRotatingEarth) {
+  expect_within_spread("atmos_04.xml", "case04_Atmos_04_sim_02_ref.csv", "case04_spread_1s.csv", false);
+}
+TEST(NasaCheckCase, Case05RoundRotatingEarth) {
+  expect_within_spread("atmos_05.xml", "case05_Atmos_05_sim_02_ref.csv", "case05_spread_1s.csv", false);
 }
 
 TEST(NasaCheckCase, Case06SphereWithDrag) {
