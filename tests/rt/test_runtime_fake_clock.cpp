@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -414,6 +415,33 @@ TEST(RuntimeFakeClock, ARuntimeCanBeStartedAgainAfterItStopped) {
   rt.join();
   EXPECT_EQ(rt.snapshot().step, 11u);
   EXPECT_EQ(rt.snapshot().run_state, RunState::Stopped);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(RuntimeFakeClock, GoingBelowTheTerrainIsAGroundImpactEvent) {
+  // 5 m above flat ground (the ellipsoid), descending at 10 m/s, no gear: the body reaches the
+  // ground after t = (-10 + sqrt(100 + 2 g 5)) / g = 0.408 s (g = 9.80 m/s^2 at 35 deg) at
+  // 10 + g t = 14.0 m/s. The runtime checks at each publication, here every 10 ms step, so the
+  // event is at most one step late; speeds agree to the 1 % that g and the late step allow.
+  fdm::InitialConditions ic = start_ic();
+  ic.position.height_m = 5.0;
+  ic.vel_ned_mps = {0.0, 0.0, 10.0};
+  ic.omega_body_rps.setZero();
+  FakeClock clock(kStart);
+  Runtime rt(simulation(flightsim::test::vehicle("falling", 2.0), ic), config(60), &clock);
+  rt.start();
+  rt.join();
+  const Snapshot s = rt.snapshot();
+  ASSERT_EQ(s.event_count, 1u);  // once, edge-triggered, although it stays below the ground
+  const fdm::rt::Event& e = s.recent_events[0];
+  EXPECT_EQ(e.kind, fdm::rt::EventKind::GroundImpact);
+  const double g = 9.80, t = (-10.0 + std::sqrt(100.0 + 2.0 * g * 5.0)) / g;
+  EXPECT_GE(e.time_s, t);
+  EXPECT_LE(e.time_s, t + kStep + 1e-9);
+  EXPECT_NEAR(e.value, 10.0 + g * t, 0.01 * (10.0 + g * t));
 }
 
 }  // namespace

@@ -293,6 +293,9 @@ void Runtime::check_limits(const InstrumentData& d) {
   if (l.never_exceed_ias_mps)
     edge(d.indicated_airspeed_mps > *l.never_exceed_ias_mps, overspeed_, EventKind::Overspeed,
          d.indicated_airspeed_mps, *l.never_exceed_ias_mps);
+  const Geodetic where = sim_.conditions().position.geodetic();
+  const double above_ground_m = where.height_m - sim_.environment().terrain->at(where).elevation_m;
+  edge(above_ground_m < 0.0, below_ground_, EventKind::GroundImpact, -d.vertical_speed_mps, 0.0);
 }
 
 }  // namespace fdm::rt

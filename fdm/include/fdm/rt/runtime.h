@@ -116,7 +116,7 @@ class Runtime {
   std::uint64_t published_ = 0;
   std::uint64_t event_count_ = 0;
   std::array<Event, kRecentEvents> recent_events_{};
-  bool over_g_ = false, under_g_ = false, overspeed_ = false;  // edge detection
+  bool over_g_ = false, under_g_ = false, overspeed_ = false, below_ground_ = false;  // edge detection
   bool shutdown_ = false;
 };
 

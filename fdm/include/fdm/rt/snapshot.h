@@ -34,12 +34,14 @@ struct Fault {
 };
 
 /// A crash condition, reported once when a limit of the vehicle is first exceeded (and again
-/// after the state has come back within it). Ground impact joins these with the landing gear.
-enum class EventKind : std::uint8_t { OverG, UnderG, Overspeed };
+/// after the state has come back within it). GroundImpact: the vehicle went below the terrain;
+/// a vehicle without landing gear has no gear limits, so any contact is an impact (with gear,
+/// the gear's own limits will decide).
+enum class EventKind : std::uint8_t { OverG, UnderG, Overspeed, GroundImpact };
 struct Event {
   EventKind kind = EventKind::OverG;
   double time_s = 0.0;
-  double value = 0.0;  // load factor [g] or indicated airspeed [m/s]
+  double value = 0.0;  // load factor [g], indicated airspeed [m/s] or descent speed [m/s]
   double limit = 0.0;
 };
 inline constexpr std::size_t kRecentEvents = 8;
