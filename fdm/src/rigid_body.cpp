@@ -12,6 +12,7 @@ RigidBodyState advance(const RigidBodyState& s, const RigidBodyDerivative& d, do
   out.att_ecef = Eigen::Quaterniond(q(0), q(1), q(2), q(3));
   out.vel_body_mps = s.vel_body_mps + h * d.vel_body_dot;
   out.omega_body_rps = s.omega_body_rps + h * d.omega_body_dot;
+  out.components = s.components + h * d.components_dot;
   return out;
 }
 
@@ -24,6 +25,8 @@ RigidBodyDerivative rk4_slope(const RigidBodyDerivative& k1, const RigidBodyDeri
   d.vel_body_dot = sixth * (k1.vel_body_dot + 2.0 * (k2.vel_body_dot + k3.vel_body_dot) + k4.vel_body_dot);
   d.omega_body_dot =
       sixth * (k1.omega_body_dot + 2.0 * (k2.omega_body_dot + k3.omega_body_dot) + k4.omega_body_dot);
+  d.components_dot =
+      sixth * (k1.components_dot + 2.0 * (k2.components_dot + k3.components_dot) + k4.components_dot);
   return d;
 }
 

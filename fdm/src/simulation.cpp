@@ -37,22 +37,33 @@ Simulation::Simulation(std::shared_ptr<const Vehicle> vehicle, Environment env, 
 
 void Simulation::reset() {
   step_count_ = 0;
-  state_ = initial_state(ic_, env_);
+  reposition(ic_);
 }
 
 void Simulation::reposition(const InitialConditions& ic) {
   ic_ = ic;
   state_ = initial_state(ic_, env_);
+  state_.components = vehicle_->initial_continuous_states();
+  discrete_ = vehicle_->initial_discrete_states();
 }
 
 void Simulation::change_vehicle(std::shared_ptr<const Vehicle> vehicle) {
   if (!vehicle) throw std::invalid_argument("simulation: no vehicle");
   vehicle_ = std::move(vehicle);
+  // The new vehicle's components start from their own initial states; the rigid body goes on.
+  state_.components = vehicle_->initial_continuous_states();
+  discrete_ = vehicle_->initial_discrete_states();
 }
 
 RigidBodyDerivative Simulation::derivative(const RigidBodyState& s, const Controls& controls) const {
   const FlightConditions c = flight_conditions(s, env_, controls);
-  return rigid_body_derivative(s, c.T_ecef_from_body, vehicle_->mass(), vehicle_->forces(c), env_.earth);
+  if (vehicle_->continuous_state_count() == 0 && vehicle_->discrete_state_count() == 0)  // no component state
+    return rigid_body_derivative(s, c.T_ecef_from_body, vehicle_->mass(), vehicle_->forces(c), env_.earth);
+  ComponentStates components_dot;
+  const ForcesMoments f = vehicle_->forces(c, s.components, discrete_, components_dot);
+  RigidBodyDerivative d = rigid_body_derivative(s, c.T_ecef_from_body, vehicle_->mass(), f, env_.earth);
+  d.components_dot = components_dot;
+  return d;
 }
 
 void Simulation::step(const Controls& controls) {
@@ -65,6 +76,8 @@ void Simulation::step(const Controls& controls) {
   state_ = advance(state_, rk4_slope(k1, k2, k3, k4), h);                 // (2.32)
   state_.att_ecef.normalize();  // keep the quaternion a rotation; the error is O(h^5) per step
   ++step_count_;
+  // Stateful subsystems advance once per step, outside the derivative (and never inside RK4).
+  if (!discrete_.empty()) vehicle_->update(conditions(), state_.components, discrete_, h);
 }
 
 }  // namespace fdm

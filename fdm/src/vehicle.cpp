@@ -1,5 +1,8 @@
 #include "fdm/vehicle.h"
 
+#include <stdexcept>
+#include <string>
+
 namespace fdm {
 
 Vehicle::Vehicle(std::string name, std::vector<MassElement> mass_elements,
@@ -8,12 +11,70 @@ Vehicle::Vehicle(std::string name, std::vector<MassElement> mass_elements,
       mass_elements_(std::move(mass_elements)),
       mass_(MassProperties::from_elements(mass_elements_)),
       force_models_(std::move(force_models)),
-      limits_(limits) {}
+      limits_(limits) {
+  for (const auto& m : force_models_) {
+    slices_.push_back({continuous_count_, m->continuous_state_count(), discrete_count_, m->discrete_state_count()});
+    continuous_count_ += m->continuous_state_count();
+    discrete_count_ += m->discrete_state_count();
+  }
+  if (continuous_count_ > static_cast<std::size_t>(kMaxComponentStates))
+    throw std::invalid_argument("the vehicle's components have more than " + std::to_string(kMaxComponentStates) +
+                                " continuous states");
+}
 
 ForcesMoments Vehicle::forces(const FlightConditions& c) const {
   ForcesMoments total;
   for (const auto& m : force_models_) total += m->compute(c);
   return total;
+}
+
+ForcesMoments Vehicle::forces(const FlightConditions& c, const ComponentStates& x, std::span<const double> d,
+                              ComponentStates& x_dot) const {
+  x_dot.setZero(static_cast<Eigen::Index>(continuous_count_));
+  const std::span<const double> xs(x.data(), static_cast<std::size_t>(x.size()));
+  const std::span<double> xd(x_dot.data(), static_cast<std::size_t>(x_dot.size()));
+  ForcesMoments total;
+  for (std::size_t i = 0; i < force_models_.size(); ++i) {
+    const Slice& s = slices_[i];
+    total += force_models_[i]->compute_with_state(c, xs.subspan(s.continuous_offset, s.continuous_count),
+                                                  d.subspan(s.discrete_offset, s.discrete_count),
+                                                  xd.subspan(s.continuous_offset, s.continuous_count));
+  }
+  return total;
+}
+
+void Vehicle::update(const FlightConditions& c, const ComponentStates& x, std::span<double> d, double dt_s) const {
+  const std::span<const double> xs(x.data(), static_cast<std::size_t>(x.size()));
+  for (std::size_t i = 0; i < force_models_.size(); ++i) {
+    const Slice& s = slices_[i];
+    force_models_[i]->update(c, xs.subspan(s.continuous_offset, s.continuous_count),
+                             d.subspan(s.discrete_offset, s.discrete_count), dt_s);
+  }
+}
+
+void Vehicle::initialize(ComponentStates& x, std::vector<double>& d) const {
+  x = ComponentStates::Zero(static_cast<Eigen::Index>(continuous_count_));
+  d.assign(discrete_count_, 0.0);
+  const std::span<double> xs(x.data(), continuous_count_);
+  for (std::size_t i = 0; i < force_models_.size(); ++i) {
+    const Slice& s = slices_[i];
+    force_models_[i]->initialize(xs.subspan(s.continuous_offset, s.continuous_count),
+                                 std::span<double>(d).subspan(s.discrete_offset, s.discrete_count));
+  }
+}
+
+ComponentStates Vehicle::initial_continuous_states() const {
+  ComponentStates x;
+  std::vector<double> d;
+  initialize(x, d);
+  return x;
+}
+
+std::vector<double> Vehicle::initial_discrete_states() const {
+  ComponentStates x;
+  std::vector<double> d;
+  initialize(x, d);
+  return d;
 }
 
 }  // namespace fdm

@@ -31,7 +31,8 @@ class Atmosphere {
   static constexpr double kMinAltitude_m = -5000.0;
   static constexpr double kMaxGeometricAltitude_m = 86000.0;
 
-  explicit Atmosphere(double isa_offset_K = 0.0) : isa_offset_K_(isa_offset_K) {}
+  Atmosphere() = default;  // the standard day
+  explicit Atmosphere(double isa_offset_K) : isa_offset_K_(isa_offset_K) {}
 
   double isa_offset_K() const { return isa_offset_K_; }
 
@@ -49,7 +50,7 @@ class Atmosphere {
   static constexpr double kSeaLevelSpeedOfSound_mps = 340.294;
 
  private:
-  double isa_offset_K_;
+  double isa_offset_K_ = 0.0;
 };
 
 }  // namespace fdm

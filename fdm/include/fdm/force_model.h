@@ -1,6 +1,17 @@
 #pragma once
-// A physical component that produces forces and moments (a body, a wing, a gear leg, ...).
-// compute() is const and has no side effects: it is called four times per RK4 step.
+// A physical component that produces forces and moments (a body, a wing, a gear leg, an engine).
+//
+// A component may keep state of its own, of two kinds:
+//  - continuous states, integrated by RK4 together with the rigid body (an engine's shaft speed,
+//    a rotor's speed): the component gives their time derivatives from compute_with_state();
+//  - discrete states, advanced once per step after RK4 by update() (an engine running or not,
+//    the anchor of a tyre's static friction).
+// Both live in the Simulation, not in the component: vehicles are immutable and may be shared by
+// several simulations. compute() and compute_with_state() are const and have no side effects:
+// RK4 calls them four times per step.
+#include <cstddef>
+#include <span>
+
 #include "fdm/flight_conditions.h"
 #include "fdm/rigid_body.h"
 
@@ -9,8 +20,27 @@ namespace fdm {
 class ForceModel {
  public:
   virtual ~ForceModel() = default;
-  /// Forces and moments about the body origin, in body axes.
-  virtual ForcesMoments compute(const FlightConditions& c) const = 0;
+
+  /// Forces and moments about the body origin, in body axes, of a component without state.
+  virtual ForcesMoments compute(const FlightConditions&) const { return {}; }
+
+  /// Sizes of the component's own states (none by default).
+  virtual std::size_t continuous_state_count() const { return 0; }
+  virtual std::size_t discrete_state_count() const { return 0; }
+  /// Their values at the initial conditions.
+  virtual void initialize(std::span<double> /*continuous*/, std::span<double> /*discrete*/) const {}
+
+  /// Forces and moments, given the component's states; writes the derivatives of its continuous
+  /// states into `continuous_dot`. Pure. By default a stateless compute().
+  virtual ForcesMoments compute_with_state(const FlightConditions& c, std::span<const double> /*continuous*/,
+                                           std::span<const double> /*discrete*/,
+                                           std::span<double> /*continuous_dot*/) const {
+    return compute(c);
+  }
+
+  /// Once per step, after RK4, at the new state: advances the discrete states (over `dt_s`).
+  virtual void update(const FlightConditions& /*c*/, std::span<const double> /*continuous*/,
+                      std::span<double> /*discrete*/, double /*dt_s*/) const {}
 };
 
 }  // namespace fdm

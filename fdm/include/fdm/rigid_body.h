@@ -23,11 +23,17 @@
 
 namespace fdm {
 
+/// The continuous states of a vehicle's components (ForceModel), integrated with the rigid body.
+/// Fixed capacity, so that copying a state for an RK4 stage never allocates.
+inline constexpr int kMaxComponentStates = 32;
+using ComponentStates = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxComponentStates, 1>;
+
 struct RigidBodyState {
   Eigen::Vector3d pos_ecef_m = Eigen::Vector3d::Zero();
   Eigen::Quaterniond att_ecef = Eigen::Quaterniond::Identity();  // body relative to ECEF (active)
   Eigen::Vector3d vel_body_mps = Eigen::Vector3d::Zero();        // relative to the Earth
   Eigen::Vector3d omega_body_rps = Eigen::Vector3d::Zero();      // relative to inertial space
+  ComponentStates components;  // the components' continuous states (shaft speeds, ...), often none
 };
 
 struct RigidBodyDerivative {
@@ -35,6 +41,7 @@ struct RigidBodyDerivative {
   Eigen::Vector4d att_ecef_dot = Eigen::Vector4d::Zero();  // (w, x, y, z)
   Eigen::Vector3d vel_body_dot = Eigen::Vector3d::Zero();
   Eigen::Vector3d omega_body_dot = Eigen::Vector3d::Zero();
+  ComponentStates components_dot;
 };
 
 /// Forces and moments about the body origin in body axes, gravity excluded.

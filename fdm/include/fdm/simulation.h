@@ -39,6 +39,7 @@ class Simulation {
   /// Replaces the state; time goes on.
   void set_state(const RigidBodyState& s) { state_ = s; }
   /// Puts back an earlier state and its step count (to keep the last good state after a fault).
+  /// The discrete states are those of the step that failed: they change only after a good step.
   void rewind_to(const RigidBodyState& s, std::uint64_t step_count) {
     state_ = s;
     step_count_ = step_count;
@@ -56,6 +57,8 @@ class Simulation {
   std::uint64_t step_count() const { return step_count_; }
   double time_s() const { return static_cast<double>(step_count_) * step_s_; }
   const RigidBodyState& state() const { return state_; }
+  /// The components' discrete states (engine running, friction anchors, ...).
+  const std::vector<double>& discrete_states() const { return discrete_; }
   const Controls& controls() const { return controls_; }  // the inputs of the last step
   FlightConditions conditions() const { return flight_conditions(state_, env_, controls_); }
   const Environment& environment() const { return env_; }
@@ -68,6 +71,7 @@ class Simulation {
   double step_s_;
   std::uint64_t step_count_ = 0;
   RigidBodyState state_;
+  std::vector<double> discrete_;  // the components' discrete states (sized once per vehicle)
   Controls controls_;
 };
 

@@ -2,6 +2,7 @@
 // A vehicle is data: its mass elements and the force models built from its file.
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -27,8 +28,20 @@ class Vehicle {
   const std::vector<MassElement>& mass_elements() const { return mass_elements_; }
   const Limits& limits() const { return limits_; }
 
-  /// Sum of all force models (gravity excluded). Pure.
+  /// Sum of all force models (gravity excluded) for a vehicle whose components keep no state. Pure.
   ForcesMoments forces(const FlightConditions& c) const;
+  /// The same with the components' states; writes the derivatives of the continuous ones. Pure.
+  ForcesMoments forces(const FlightConditions& c, const ComponentStates& continuous, std::span<const double> discrete,
+                       ComponentStates& continuous_dot) const;
+  /// Once per step after RK4: the components advance their discrete states.
+  void update(const FlightConditions& c, const ComponentStates& continuous, std::span<double> discrete,
+              double dt_s) const;
+
+  /// Sizes of all the components' states, and their initial values.
+  std::size_t continuous_state_count() const { return continuous_count_; }
+  std::size_t discrete_state_count() const { return discrete_count_; }
+  ComponentStates initial_continuous_states() const;
+  std::vector<double> initial_discrete_states() const;
 
  private:
   std::string name_;
@@ -36,6 +49,14 @@ class Vehicle {
   MassProperties mass_;
   std::vector<std::unique_ptr<ForceModel>> force_models_;
   Limits limits_;
+  void initialize(ComponentStates& x, std::vector<double>& d) const;
+
+  // Where each model's states start in the vehicle's state vectors.
+  struct Slice {
+    std::size_t continuous_offset, continuous_count, discrete_offset, discrete_count;
+  };
+  std::vector<Slice> slices_;
+  std::size_t continuous_count_ = 0, discrete_count_ = 0;
 };
 
 }  // namespace fdm

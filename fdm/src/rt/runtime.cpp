@@ -55,7 +55,14 @@ bool find_fault(const RigidBodyState& s, const RuntimeConfig& c, Fault& f) {
       f.value = q[i];
       return true;
     }
-  return check(s.pos_ecef_m, "pos_ecef_m", 1.0e9);
+  if (check(s.pos_ecef_m, "pos_ecef_m", 1.0e9)) return true;
+  for (Eigen::Index i = 0; i < s.components.size(); ++i)  // the components' own states (shaft speeds, ...)
+    if (!std::isfinite(s.components[i])) {
+      std::snprintf(f.variable.data(), f.variable.size(), "components[%d]", static_cast<int>(i));
+      f.value = s.components[i];
+      return true;
+    }
+  return false;
 }
 
 std::int64_t seconds_to_ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
