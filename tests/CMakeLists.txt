@@ -7,7 +7,7 @@ if(NOT EXISTS "${FLIGHTSIM_REFDATA_DIR}/README.md")
 endif()
 
 # Support code shared by the test programs: reading the reference CSV files.
-add_library(test_support STATIC support/refdata.cpp)
+add_library(test_support STATIC support/refdata.cpp support/c172_propulsion.cpp)
 target_include_directories(test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_support PUBLIC fdm GTest::gtest PRIVATE flightsim_options)
 target_compile_definitions(test_support PUBLIC

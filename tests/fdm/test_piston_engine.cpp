@@ -13,6 +13,7 @@
 
 #include "fdm/atmosphere.h"
 #include "fdm/piston_engine.h"
+#include "support/c172_propulsion.h"
 #include "support/refdata.h"
 
 namespace {
@@ -27,32 +28,10 @@ constexpr double kHp_W = 745.69987158227022;  // 550 ft lbf/s
 constexpr double kInHg_Pa = 3386.389;
 constexpr double kLb_kg = 0.45359237;                  // exact
 constexpr double kAvgasLbPerUsGal = 6.0;               // the usual planning figure (JSBSim's FuelDensity too)
-double rad_s(double rpm) { return rpm * 2.0 * kPi / 60.0; }
+using flightsim::test::rad_s;
 
 struct Io320 {
-  CsvTable csv = CsvTable::read(flightsim::test::refdata_dir() / "c172" / "jsbsim_c172p" / "engine_eng_io320.csv");
-  double value(const std::string& name, const std::string& unit) const {
-    for (std::size_t i = 0; i < csv.rows(); ++i)
-      if (csv.text(i, "parameter") == name) {
-        EXPECT_EQ(csv.text(i, "unit"), unit) << name;
-        return csv.number(i, "value");
-      }
-    ADD_FAILURE() << name << " not found";
-    return 0.0;
-  }
-  fdm::PistonEngineParameters parameters() const {
-    fdm::PistonEngineParameters p;
-    p.max_power_W = value("maxhp", "hp") * kHp_W;
-    p.rated_omega_rad_s = rad_s(value("maxrpm", "rpm"));
-    p.min_manifold_pressure_Pa = value("minmp", "inHg") * kInHg_Pa;
-    p.max_manifold_pressure_Pa = value("maxmp", "inHg") * kInHg_Pa;
-    p.bsfc_kg_per_J = value("bsfc", "lb/(hp*h)") * kLb_kg / (kHp_W * 3600.0);
-    p.single_magneto_loss = value("sparkfaildrop", "-");
-    // JSBSim's defaults when the file gives none ("just a wag", FGPiston.cpp): 0.4 maxhp lbf ft, 2 idle rpm.
-    p.starter_stall_torque_Nm = 0.4 * value("maxhp", "hp") * 1.3558179483314004;
-    p.starter_free_omega_rad_s = rad_s(2.0 * value("idlerpm", "rpm"));
-    return p;
-  }
+  fdm::PistonEngineParameters parameters() const { return flightsim::test::io320_parameters(); }
 };
 
 const fdm::Atmosphere kIsa;

@@ -14,6 +14,7 @@
 #include "fdm/piston_engine.h"
 #include "fdm/propeller.h"
 #include "fdm/table.h"
+#include "support/c172_propulsion.h"
 #include "support/refdata.h"
 
 namespace {
@@ -26,7 +27,7 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kIn_m = 0.0254;  // exact
 constexpr double kHp_W = 745.69987158227022;  // mechanical horsepower, 550 ft lbf/s
 constexpr double kInHg_Pa = 3386.389;
-double rad_s(double rpm) { return rpm * 2.0 * kPi / 60.0; }
+using flightsim::test::rad_s;
 
 // CSV reading belongs to the tests: the vehicle-file format will bring tables into the library.
 struct Columns {
@@ -181,17 +182,7 @@ TEST(Propeller, RobustAtZeroSpeedAndBeyondTheTables) {
   EXPECT_THROW(FixedPitchPropeller(0.0, table(p.ct), table(p.cp)), std::invalid_argument);
 }
 
-// Bisection for the root of f on [lo, hi], f(lo) and f(hi) of opposite signs.
-template <class F>
-double bisect(F f, double lo, double hi) {
-  double flo = f(lo);
-  EXPECT_LT(flo * f(hi), 0.0) << "no sign change on [" << lo << ", " << hi << "]";
-  for (int i = 0; i < 100; ++i) {
-    const double mid = 0.5 * (lo + hi), fm = f(mid);
-    if ((fm < 0.0) == (flo < 0.0)) lo = mid, flo = fm; else hi = mid;
-  }
-  return 0.5 * (lo + hi);
-}
+using flightsim::test::bisect;
 
 // refdata README, DERIVED: C_P(0) = 0.066 absorbing 160 hp at sea level turns at about 2330 rpm.
 TEST(Propeller, ReadmeStaticRpmAt160Hp) {
@@ -205,21 +196,7 @@ TEST(Propeller, ReadmeStaticRpmAt160Hp) {
 // ISA sea level, mixture set for best power.
 TEST(PropellerWithPistonEngine, StaticFullThrottleRpm) {
   const FixedPitchPropeller prop = Prop75().with_mach();
-  const CsvTable e = CsvTable::read(flightsim::test::refdata_dir() / "c172" / "jsbsim_c172p" / "engine_eng_io320.csv");
-  auto value = [&](const std::string& name, const std::string& unit) {
-    for (std::size_t i = 0; i < e.rows(); ++i)
-      if (e.text(i, "parameter") == name) {
-        EXPECT_EQ(e.text(i, "unit"), unit) << name;
-        return e.number(i, "value");
-      }
-    ADD_FAILURE() << name << " not found";
-    return 0.0;
-  };
-  fdm::PistonEngineParameters ep;
-  ep.max_power_W = value("maxhp", "hp") * kHp_W;
-  ep.rated_omega_rad_s = rad_s(value("maxrpm", "rpm"));
-  ep.min_manifold_pressure_Pa = value("minmp", "inHg") * kInHg_Pa;
-  ep.max_manifold_pressure_Pa = value("maxmp", "inHg") * kInHg_Pa;
+  const fdm::PistonEngineParameters ep = flightsim::test::io320_parameters();
   const fdm::PistonEngine engine(ep);
   fdm::PistonEngineInputs in;
   in.throttle = 1.0;

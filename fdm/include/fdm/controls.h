@@ -17,6 +17,8 @@ struct Controls {
   double flaps = 0.0;        // 0 (up) .. 1 (full)
   double pitch_trim = 0.0;   // -1 .. +1
   bool parking_brake = false;
+  int magnetos = 3;          // 0 off, 1 left, 2 right, 3 both
+  bool starter = false;      // starter motor engaged
 };
 
 }  // namespace fdm
