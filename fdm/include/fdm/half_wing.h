@@ -1,0 +1,53 @@
+#pragma once
+// One half of the tail-off aircraft (spec 2.5.1, 2.50-2.60): a left and a right HalfWing make the
+// wing-body, and give roll damping, adverse yaw and asymmetric stall from the local flow at each
+// half's aerodynamic centre. Coefficient signs and axes: see aero_surface.h.
+//
+//   C_L = C_L(alpha) + dC_L,flap(delta_f) + dC_L/d delta_a * delta_a,local
+//   C_D = C_D(alpha) + dC_D,flap(delta_f) + dC_D/d delta_a * delta_a,local
+//   C_m = C_m(alpha) + dC_m,flap(delta_f),   C_Y, C_l, C_n of beta,
+// alpha and beta those of this half's local flow (2.50). The flap deflection is
+// delta_f = Controls::flaps * max; the aileron deflection of this half, positive trailing edge
+// down, is delta_a,local = -/+ Controls::roll * max on the right/left half: right stick lowers
+// the left aileron and raises the right one (roll right). A positive dC_D/d delta_a gives the
+// down-going aileron's half more drag: adverse yaw, as JSBSim's C_n,delta_a.
+// All three moment coefficients use the mean chord as reference length (2.56-2.58).
+// Not modelled: ground effect (it needs the height above the ground, which FlightConditions does
+// not carry), stall hysteresis.
+#include <Eigen/Core>
+
+#include "fdm/aero_surface.h"
+#include "fdm/force_model.h"
+
+namespace fdm {
+
+enum class WingSide { Left, Right };
+
+struct HalfWingData {
+  WingSide side = WingSide::Right;
+  Eigen::Vector3d aerodynamic_centre_body_m = Eigen::Vector3d::Zero();  // r_AC
+  double area_m2 = 0.0;   // S of this half (half the wing area)
+  double chord_m = 0.0;   // mean aerodynamic chord
+  AngleTables tables;
+  double max_flap_rad = 0.0;
+  Coefficient flap_lift, flap_drag, flap_pitch;  // increments, of the flap deflection [rad]
+  ControlSurface aileron_lift;  // dC_L/d delta_a [1/rad] and the maximum aileron deflection
+  double aileron_drag_per_rad = 0.0;  // dC_D/d delta_a [1/rad]
+};
+
+class HalfWing final : public ForceModel {
+ public:
+  explicit HalfWing(HalfWingData d);  // throws std::invalid_argument for a negative area or chord
+  ForcesMoments compute(const FlightConditions& c) const override;
+
+  /// This half's aileron deflection [rad], positive trailing edge down.
+  double aileron_deflection_rad(const Controls& controls) const;
+  /// The coefficients at the local flow angles `local` with the pilot's inputs.
+  Coefficients coefficients(const AeroAngles& local, const Controls& controls) const;
+  const HalfWingData& data() const { return d_; }
+
+ private:
+  HalfWingData d_;
+};
+
+}  // namespace fdm
