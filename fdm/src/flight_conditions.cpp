@@ -6,6 +6,8 @@ FlightConditions flight_conditions(const RigidBodyState& s, const Environment& e
   FlightConditions c;
   c.controls = controls;
   c.position = env.earth.ellipsoid.to_geodetic_trig(s.pos_ecef_m);
+  c.pos_ecef_m = s.pos_ecef_m;
+  c.terrain = env.terrain.get();
   const Eigen::Matrix3d T_ned_from_ecef = Ellipsoid::dcm_ned_from_ecef(c.position);
   c.T_ecef_from_body = s.att_ecef.normalized().toRotationMatrix();
   c.T_body_from_ned = (T_ned_from_ecef * c.T_ecef_from_body).transpose();

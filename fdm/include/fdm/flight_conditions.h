@@ -19,6 +19,10 @@ struct FlightConditions {
 
   Controls controls;                      // the pilot's inputs of this step
   GeodeticTrig position;                  // height and the trig of latitude and longitude
+  Eigen::Vector3d pos_ecef_m = Eigen::Vector3d::Zero();  // of the body origin (the state's)
+  /// The environment's ground, for the landing gear; not owned (the environment's shared_ptr
+  /// keeps it alive); null: no ground.
+  const Terrain* terrain = nullptr;
   Eigen::Matrix3d T_ecef_from_body;       // of the normalized attitude quaternion
   Eigen::Matrix3d T_body_from_ned;
   Eigen::Vector3d vel_ned_mps;            // relative to the Earth

@@ -1,0 +1,203 @@
+#include "fdm/landing_gear.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Geometry>
+
+namespace fdm {
+
+namespace {
+
+constexpr double kG0 = 9.80665;            // scales the bristle damping (per share F_N / g of the mass)
+constexpr double kMeanRadius_m = 6371008.8;  // only to choose where under a wheel to sample the terrain
+
+bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
+
+}  // namespace
+
+TyreFriction surface_friction(Surface surface, bool wet) {
+  switch (surface) {
+    case Surface::Concrete: return wet ? TyreFriction{0.7, 0.55, 0.0135} : TyreFriction{0.9, 0.75, 0.0135};
+    case Surface::Tarmac: return wet ? TyreFriction{0.45, 0.35, 0.011} : TyreFriction{0.75, 0.65, 0.011};
+    case Surface::Dirt:
+    case Surface::Grass: return wet ? TyreFriction{0.35, 0.25, 0.085} : TyreFriction{0.55, 0.25, 0.085};
+    case Surface::Snow: return {0.25, 0.25, 0.03};
+    case Surface::Ice: return {0.10, 0.075, 0.0135};
+    case Surface::Water: return {0.0, 0.0, 0.0};
+  }
+  return {};
+}
+
+LandingGearLeg::LandingGearLeg(LandingGearParams p) : p_(std::move(p)) {
+  const auto bad = [](const char* what) { throw std::invalid_argument(std::string("landing gear: ") + what); };
+  if (!finite(p_.attachment_body_m) || !finite(p_.contact_body_m) ||
+      !((p_.contact_body_m - p_.attachment_body_m).norm() > 1e-6))
+    bad("the strut needs distinct, finite attachment and contact points");
+  if (!(p_.spring_N_per_m > 0.0) || !std::isfinite(p_.spring_N_per_m)) bad("the spring constant must be positive");
+  if (!(p_.damping_N_s_per_m >= 0.0) || !std::isfinite(p_.damping_N_s_per_m)) bad("the damping must be >= 0");
+  if (p_.rebound_damping_N_s_per_m &&
+      (!(*p_.rebound_damping_N_s_per_m >= 0.0) || !std::isfinite(*p_.rebound_damping_N_s_per_m)))
+    bad("the rebound damping must be >= 0");
+  if (p_.friction && !(p_.friction->mu_static >= 0.0 && p_.friction->mu_kinetic >= 0.0 &&
+                       p_.friction->mu_rolling >= 0.0 && p_.friction->mu_static < 10.0))
+    bad("friction coefficients must be >= 0");
+  if (!(p_.max_brake_fraction >= 0.0 && p_.max_brake_fraction <= 1.0)) bad("the brake fraction must be in 0..1");
+  if (!(std::abs(p_.max_steer_rad) < 1.6)) bad("the steering angle must be below 90 degrees");
+  if (!(p_.breakaway_m > 0.0) || !std::isfinite(p_.breakaway_m)) bad("the breakaway displacement must be positive");
+  if (!(p_.bristle_damping_ratio >= 0.0) || !std::isfinite(p_.bristle_damping_ratio))
+    bad("the bristle damping ratio must be >= 0");
+  if (!(p_.stick_speed_mps > 0.0) || !std::isfinite(p_.stick_speed_mps)) bad("the stick speed must be positive");
+}
+
+void LandingGearLeg::initialize(std::span<double>, std::span<double> d) const {
+  std::fill(d.begin(), d.end(), 0.0);  // no anchor, not slipping
+}
+
+GearContact LandingGearLeg::evaluate(const FlightConditions& c, std::span<const double> d) const {
+  GearContact g;
+  if (c.terrain == nullptr) return g;
+  const Eigen::Matrix3d T_ned_from_body = c.T_body_from_ned.transpose();
+  const Eigen::Vector3d re = T_ned_from_body * p_.contact_body_m;  // NED from the body origin
+
+  // The terrain under the unloaded wheel.
+  const double h = c.position.height_m;
+  const double lat = std::atan2(c.position.sin_lat, c.position.cos_lat);
+  const double lon = std::atan2(c.position.sin_lon, c.position.cos_lon);
+  const double r = kMeanRadius_m + h;
+  Geodetic w;
+  w.latitude_rad = lat + re.x() / r;
+  w.longitude_rad = lon + re.y() / (r * std::max(c.position.cos_lat, 1e-9));
+  w.height_m = h - re.z();
+  const TerrainSample ts = c.terrain->at(w);
+  if (ts.surface == Surface::Water) return g;  // flotation is not the wheels' business
+  Eigen::Vector3d n = ts.normal_ned;
+  const double nn = n.norm();
+  n = (nn > 0.0 && std::isfinite(nn)) ? Eigen::Vector3d(n / nn) : Eigen::Vector3d(0, 0, -1);
+  const Eigen::Vector3d rp(re.x(), re.y(), h - ts.elevation_m);  // a point of the ground plane
+
+  // (2.206): with the strut's unit vector e_s (down the strut), the unloaded wheel is s_e above the
+  // plane; it reaches the plane after moving x = s_e / (n . e_s) up the strut: u = 1 - x / L.
+  // Beyond the strut's top (u < 0) the spring goes on linearly: no bottoming stop here.
+  const Eigen::Vector3d es_body = (p_.contact_body_m - p_.attachment_body_m).normalized();
+  const Eigen::Vector3d es = T_ned_from_body * es_body;
+  const double n_es = n.dot(es);
+  if (!(n_es < -1e-6)) return g;  // strut parallel to the ground or pointing away from it
+  const double se = n.dot(re - rp);
+  if (!(se < 0.0) || !std::isfinite(se)) return g;  // the wheel is above the ground
+
+  const Eigen::Vector3d omega = c.omega_air_body_rps;  // relative to the Earth
+  const Eigen::Vector3d vel_body = c.T_body_from_ned * c.vel_ned_mps;
+  const Eigen::Vector3d ve = T_ned_from_body * (vel_body + omega.cross(p_.contact_body_m));
+  const Eigen::Vector3d es_dot = T_ned_from_body * omega.cross(es_body);
+  const double x = se / n_es;
+  const double x_dot = (n.dot(ve) * n_es - se * n.dot(es_dot)) / (n_es * n_es);
+
+  g.in_contact = true;
+  g.compression_m = x;
+  g.compression_rate_mps = x_dot;
+  g.normal_ned = n;
+  g.contact_body_m = p_.contact_body_m - x * es_body;
+  g.contact_ecef_m = c.pos_ecef_m + c.T_ecef_from_body * g.contact_body_m;
+  // (2.208), pushing only.
+  const double damping = x_dot >= 0.0 ? p_.damping_N_s_per_m : p_.rebound_damping_N_s_per_m.value_or(p_.damping_N_s_per_m);
+  const double fn = std::max(0.0, p_.spring_N_per_m * x + damping * x_dot);
+  g.normal_force_N = fn;
+
+  // The wheel's rolling direction: body x turned by the steering about the strut, in the plane.
+  const double steer = std::clamp(c.controls.yaw, -1.0, 1.0) * p_.max_steer_rad;
+  const Eigen::Vector3d fwd_body = Eigen::AngleAxisd(steer, es_body) * Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d f = T_ned_from_body * fwd_body;
+  Eigen::Vector3d er = f - f.dot(n) * n;
+  if (er.norm() < 1e-6) er = n.unitOrthogonal();  // nose straight down: any direction
+  er.normalize();
+  const Eigen::Vector3d el = er.cross(n);  // to the right
+  g.rolling_ned = er;
+  g.lateral_ned = el;
+
+  const Eigen::Vector3d vc = T_ned_from_body * (vel_body + omega.cross(g.contact_body_m) - x_dot * es_body);
+  const Eigen::Vector3d vt = vc - vc.dot(n) * n;
+  g.velocity_ned_mps = vt;
+
+  g.mu = p_.friction.value_or(surface_friction(ts.surface, ts.wet));
+  double brake = 0.0;
+  if (p_.brake == BrakeGroup::Left) brake = c.controls.brake_left;
+  if (p_.brake == BrakeGroup::Right) brake = c.controls.brake_right;
+  brake = std::isfinite(brake) ? std::clamp(brake, 0.0, 1.0) : 0.0;
+  g.locked = p_.brake != BrakeGroup::None && (c.controls.parking_brake || brake >= 1.0);
+  g.brake = g.locked ? 1.0 : brake;
+
+  const bool anchored = d[kAnchorSet] > 0.5;
+  const double vr = vt.dot(er), vl = vt.dot(el);
+  const double slip_speed = g.locked ? vt.norm() : std::abs(vl);
+  g.slipping = anchored ? d[kSlipping] > 0.5 : slip_speed > p_.stick_speed_mps;
+  if (anchored) {
+    const Eigen::Matrix3d T_ned_from_ecef = T_ned_from_body * c.T_ecef_from_body.transpose();
+    const Eigen::Vector3d off = T_ned_from_ecef * (g.contact_ecef_m - Eigen::Vector3d(d[kAnchorX], d[kAnchorY], d[kAnchorZ]));
+    g.anchor_offset_ned_m = off - off.dot(n) * n;
+  }
+  const double mu_t = g.slipping ? g.mu.mu_kinetic : g.mu.mu_static;
+  g.mu_rolling_limit = g.locked ? mu_t : std::min(mu_t, g.mu.mu_rolling + g.brake * p_.max_brake_fraction * mu_t);
+
+  // The bristle, per unit normal force: stiffness s0 = mu_s / breakaway, damping s1 for the
+  // damping ratio on the share F_N / g of the mass.
+  const double s0 = g.mu.mu_static / p_.breakaway_m;
+  const double s1 = 2.0 * p_.bristle_damping_ratio * std::sqrt(s0 * kG0) / kG0;
+  double fr = -(s0 * g.anchor_offset_ned_m.dot(er) + s1 * vr);
+  double fl = -(s0 * g.anchor_offset_ned_m.dot(el) + s1 * vl);
+  if (!g.locked) fr = std::clamp(fr, -g.mu_rolling_limit, g.mu_rolling_limit);
+  const double mag = std::hypot(fr, fl);
+  if (mag > mu_t) {
+    fr *= mu_t / mag;
+    fl *= mu_t / mag;
+  }
+  g.friction_ned_N = fn * (fr * er + fl * el);
+
+  const Eigen::Vector3d force_body = c.T_body_from_ned * (fn * n + g.friction_ned_N);
+  g.forces.force_body_N = force_body;
+  g.forces.moment_body_Nm = g.contact_body_m.cross(force_body);
+  return g;
+}
+
+ForcesMoments LandingGearLeg::compute_with_state(const FlightConditions& c, std::span<const double>,
+                                                 std::span<const double> discrete, std::span<double>) const {
+  return evaluate(c, discrete).forces;
+}
+
+void LandingGearLeg::update(const FlightConditions& c, std::span<const double>, std::span<double> d, double) const {
+  const GearContact g = evaluate(c, d);
+  if (!g.in_contact || !(g.normal_force_N > 0.0)) {
+    std::fill(d.begin(), d.end(), 0.0);  // in the air: the next touchdown sets a new anchor
+    return;
+  }
+  const double s0 = g.mu.mu_static / p_.breakaway_m;
+  double dr = g.anchor_offset_ned_m.dot(g.rolling_ned);
+  double dl = g.anchor_offset_ned_m.dot(g.lateral_ned);
+  bool slipping = g.slipping;
+  // A wheel that rolls lets its anchor follow along the rolling direction beyond the rolling and
+  // brake friction; a tyre whose spring exceeds the static limit breaks away and slips at the
+  // kinetic one, with the anchor trailing at that limit.
+  if (!g.locked) dr = std::clamp(dr, -g.mu_rolling_limit / s0, g.mu_rolling_limit / s0);
+  const double mag = std::hypot(dr, dl);
+  if (!slipping && mag > g.mu.mu_static / s0) slipping = true;
+  const double limit = (slipping ? g.mu.mu_kinetic : g.mu.mu_static) / s0;
+  if (mag > limit) {
+    dr *= limit / mag;
+    dl *= limit / mag;
+  }
+  const Eigen::Vector3d vt = g.velocity_ned_mps;
+  const double slip_speed = g.locked ? vt.norm() : std::abs(vt.dot(g.lateral_ned));
+  if (slipping && slip_speed < p_.stick_speed_mps) slipping = false;
+
+  const Eigen::Matrix3d T_ecef_from_ned = c.T_ecef_from_body * c.T_body_from_ned;
+  const Eigen::Vector3d anchor = g.contact_ecef_m - T_ecef_from_ned * (dr * g.rolling_ned + dl * g.lateral_ned);
+  d[kAnchorX] = anchor.x();
+  d[kAnchorY] = anchor.y();
+  d[kAnchorZ] = anchor.z();
+  d[kAnchorSet] = 1.0;
+  d[kSlipping] = slipping ? 1.0 : 0.0;
+}
+
+}  // namespace fdm
