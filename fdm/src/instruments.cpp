@@ -50,7 +50,10 @@ InstrumentData instrument_data(const Simulation& sim) {
                         ? (w.y() * std::sin(e.roll_rad) + w.z() * std::cos(e.roll_rad)) / cos_theta
                         : 0.0;
   // Specific force: the applied (non-gravitational) force per unit mass, what accelerometers feel.
-  const Eigen::Vector3d specific = sim.vehicle().forces(c).force_body_N / sim.vehicle().mass().mass_kg;
+  ComponentStates unused_dot;
+  const Eigen::Vector3d specific =
+      sim.vehicle().forces(c, sim.state().components, sim.discrete_states(), unused_dot).force_body_N /
+      sim.vehicle().mass().mass_kg;
   d.slip_mps2 = specific.y();
   d.load_factor = -specific.z() / kG0;
   return d;

@@ -20,6 +20,7 @@
 #include <memory>
 #include <vector>
 
+#include "fdm/instruments.h"
 #include "fdm/landing_gear.h"
 #include "fdm/simulation.h"
 
@@ -146,6 +147,17 @@ TEST(LandingGear, TricycleSettlesAtRestOnFlatGround) {
   const double x_nose = (T_ned_from_body * g[0].contact_body_m).x(), x_main = (T_ned_from_body * g[1].contact_body_m).x();
   EXPECT_NEAR(g[0].normal_force_N, weight(sim) * -x_main / (x_nose - x_main), 0.002 * weight(sim));
   EXPECT_NEAR(g[1].normal_force_N, g[2].normal_force_N, 1e-6 * weight(sim));
+}
+
+TEST(LandingGear, AtRestOnTheGearTheGMeterReadsOne) {
+  // The instruments see the gear's reaction: standing still, the specific force is the weight
+  // carried by the struts, load factor 1 (to the 0.5 % the struts' sum is held to above).
+  const Aircraft a = tricycle();
+  fdm::Simulation sim(a.vehicle, environment(std::make_shared<fdm::FlatTerrain>(100.0)), standing(100.0, 0.0), kStep);
+  run(sim, 10.0);
+  const fdm::InstrumentData d = fdm::instrument_data(sim);
+  EXPECT_NEAR(d.load_factor * 9.80665 * sim.vehicle().mass().mass_kg / weight(sim), 1.0, 0.005);
+  EXPECT_NEAR(d.slip_mps2, 0.0, 1e-3);
 }
 
 TEST(LandingGear, StepSizes) {
