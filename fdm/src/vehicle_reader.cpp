@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "component_readers.h"
 #include "fdm/constant_coefficient_body.h"
 #include "xml_document.h"
 
@@ -96,7 +97,7 @@ Limits read_limits(const XmlDocument& doc, const XmlElement& e) {
 
 std::shared_ptr<const Vehicle> read_vehicle(const XmlDocument& doc) {
   const XmlElement& root = doc.root("vehicle");
-  doc.allow_only(root, {"description", "mass_properties", "aerodynamics", "limits"});
+  doc.allow_only(root, {"description", "mass_properties", "aerodynamics", "landing_gear", "propulsion", "limits"});
   const std::string name = doc.attribute(root, "name");
 
   const XmlElement& mp = doc.child(root, "mass_properties");
@@ -107,10 +108,19 @@ std::shared_ptr<const Vehicle> read_vehicle(const XmlDocument& doc) {
 
   std::vector<std::unique_ptr<ForceModel>> models;
   if (const XmlElement* aero = doc.optional_child(root, "aerodynamics")) {
-    doc.allow_only(*aero, {"constant_coefficient_body"});
-    for (const XmlElement* b : doc.children(*aero, "constant_coefficient_body"))
-      models.push_back(read_constant_coefficient_body(doc, *b));
+    doc.allow_only(*aero, {"constant_coefficient_body", "half_wing", "horizontal_stabilizer", "vertical_stabilizer",
+                           "fuselage"});
+    for (const XmlElement* b = aero->FirstChildElement(); b; b = b->NextSiblingElement()) {
+      const std::string_view kind = b->Name();
+      if (kind == "constant_coefficient_body") models.push_back(read_constant_coefficient_body(doc, *b));
+      else if (kind == "half_wing") models.push_back(read_half_wing(doc, *b));
+      else if (kind == "horizontal_stabilizer") models.push_back(read_horizontal_stabilizer(doc, *b));
+      else if (kind == "vertical_stabilizer") models.push_back(read_vertical_stabilizer(doc, *b));
+      else models.push_back(read_fuselage(doc, *b));
+    }
   }
+  if (const XmlElement* gear = doc.optional_child(root, "landing_gear")) read_landing_gear(doc, *gear, models);
+  if (const XmlElement* prop = doc.optional_child(root, "propulsion")) read_propulsion(doc, *prop, models);
   const XmlElement* limits = doc.optional_child(root, "limits");
   const Limits l = limits ? read_limits(doc, *limits) : Limits{};
   std::shared_ptr<const Vehicle> vehicle;

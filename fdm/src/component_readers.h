@@ -1,0 +1,27 @@
+#pragma once
+// Internal: the vehicle-file sections of the component models (docs/file-formats.md): half-wings,
+// stabilizers and the fuselage inside <aerodynamics>, the legs of <landing_gear> and the
+// engine-propeller units of <propulsion>. Each reader returns a valid component or throws
+// FileError naming the file, line and element (a constructor's std::invalid_argument included).
+#include <memory>
+#include <vector>
+
+#include "fdm/force_model.h"
+#include "xml_document.h"
+
+namespace fdm {
+
+std::unique_ptr<ForceModel> read_half_wing(const XmlDocument& doc, const XmlElement& e);
+std::unique_ptr<ForceModel> read_horizontal_stabilizer(const XmlDocument& doc, const XmlElement& e);
+std::unique_ptr<ForceModel> read_vertical_stabilizer(const XmlDocument& doc, const XmlElement& e);
+std::unique_ptr<ForceModel> read_fuselage(const XmlDocument& doc, const XmlElement& e);
+/// One <leg> of <landing_gear>.
+std::unique_ptr<ForceModel> read_landing_gear_leg(const XmlDocument& doc, const XmlElement& e);
+/// One <engine_propeller> of <propulsion>.
+std::unique_ptr<ForceModel> read_engine_propeller(const XmlDocument& doc, const XmlElement& e);
+
+/// The whole <landing_gear> and <propulsion> sections (names unique, at least one of each).
+void read_landing_gear(const XmlDocument& doc, const XmlElement& e, std::vector<std::unique_ptr<ForceModel>>& models);
+void read_propulsion(const XmlDocument& doc, const XmlElement& e, std::vector<std::unique_ptr<ForceModel>>& models);
+
+}  // namespace fdm
