@@ -1,0 +1,530 @@
+<?xml version="1.0"?>
+<!-- Cessna 172P (1982, 160 hp), first flightsim model built from the JSBSim c172p coefficient set of
+     /work/shared/refdata/c172/jsbsim_c172p/ (JSBSim-Team/jsbsim @ 0b688c80, aircraft/c172p/c172p.xml) and
+     /work/shared/refdata/propeller/prop_75in2f_*.csv. "csv" below = geometry_mass_gear_propulsion.csv,
+     rows named group,parameter. See README.md next to this file for the gaps.
+
+     BODY AXES: x forward, y right, z down, ORIGIN = the JSBSim EMPTY CG (csv mass_balance,CG_empty_x/y/z =
+     41, 0, 36.5 in, structural frame x aft, z up). Every point: x_b = -(x_s - 41), y_b = y_s, z_b = -(z_s - 36.5),
+     in inches (unit="in"). -->
+<vehicle name="Cessna 172P">
+  <description>Cessna 172P from the JSBSim c172p data: empty 1500 lb, pilot 180 lb, fuel 200 lb (1880 lb).</description>
+  <mass_properties>
+    <!-- csv mass_balance,emptywt 1500 LBS at CG_empty (41, 0, 36.5) in -> body (0, 0, 0); ixx/iyy/izz =
+         948/1346/1967 slug ft2, products 0 (mass_balance,ixx..iyz). JSBSim gives these for the empty
+         aircraft about its CG (its point masses are added on top), which is how they are used here. -->
+    <element name="empty aircraft">
+      <mass unit="lb">1500</mass>
+      <cm unit="in">0 0 0</cm>
+      <inertia unit="slug*ft2"><ixx>948</ixx><iyy>1346</iyy><izz>1967</izz></inertia>
+    </element>
+    <!-- csv pointmass,Pilot_weight 180 LBS at (36, -14, 24) in -> (5, -14, 12.5). Co-pilot, passengers and
+         baggage are 0 lb in the csv and are left out. -->
+    <element name="pilot">
+      <mass unit="lb">180</mass>
+      <cm unit="in">5 -14 12.5</cm>
+    </element>
+    <!-- csv propulsion,tank0/tank1: at (56, -+112, 59.4) in -> (-15, -+112, -22.9); contents 100 LBS each
+         (capacity 185 LBS): the JSBSim default load, as point masses (fuel burn not modelled). -->
+    <element name="fuel left tank">
+      <mass unit="lb">100</mass>
+      <cm unit="in">-15 -112 -22.9</cm>
+    </element>
+    <element name="fuel right tank">
+      <mass unit="lb">100</mass>
+      <cm unit="in">-15 112 -22.9</cm>
+    </element>
+  </mass_properties>
+  <aerodynamics>
+    <half_wing side="left">
+      <!-- AC: x, z = AERORP (geometry csv metrics,AERORP_x/_z = 43.2, 59.4 in; taken as the quarter chord
+           of the MAC): x_b = -(43.2 - 41) = -2.2 in, z_b = -(59.4 - 36.5) = -22.9 in.
+           y: derived: 0.44 of the semi-span 214.8 in (csv LEFT_TIP/RIGHT_TIP_y; b/2 = 17.9 ft) = 94.5 in.
+           The centre of lift of a half wing lies between 4/(3 pi) = 0.424 b/2 (elliptic loading) and
+           the area centroid of the C172 half wing (rectangular inboard, tapered outboard, taper ~0.67:
+           (1 + 2 lambda) / (3 (1 + lambda)) = 0.47 b/2 for a fully tapered one, 0.5 for a rectangle);
+           0.44 is chosen in that range. Check: two halves of lift slope 5.3/rad at y = 7.876 ft give
+           C_lp = -2 C_La (y/b)^2 = -0.52, JSBSim Clp = -0.484 (aero_buildup_summary ROLL,Clp). -->
+      <aerodynamic_centre unit="in">-2.2 -94.5 -22.9</aerodynamic_centre>
+      <area unit="ft2">87</area>      <!-- derived: half of metrics,wingarea 174 ft2 -->
+      <chord unit="ft">4.9</chord>    <!-- metrics,chord 4.9 ft -->
+      <!-- CLwbh.csv (column stall-hyst-norm = 0; no hysteresis here). CLwbh is the WHOLE aircraft's
+           lift (wing + body + horizontal tail) on S = 174 ft2; each half carries q (S/2) C_L, i.e. the
+           same coefficient on half the area: the lift is split equally, the body's and the tail's lift
+           act at the wing halves (at AERORP in x) and the tail's lift has no alpha term of its own
+           (see horizontal_stabilizer). Ground effect (kCLge) is not modelled. -->
+      <lift_coefficient>
+        <table x="alpha" x_unit="rad">
+          -0.0900 -0.2200
+          0.0000  0.2500
+          0.0900  0.7300
+          0.1000  0.8300
+          0.1200  0.9200
+          0.1400  1.0200
+          0.1600  1.0800
+          0.1700  1.1300
+          0.1900  1.1900
+          0.2100  1.2500
+          0.2400  1.3500
+          0.2600  1.4400
+          0.2800  1.4700
+          0.3000  1.4300
+          0.3200  1.3800
+          0.3400  1.3000
+          0.3600  1.1500
+        </table>
+      </lift_coefficient>
+      <!-- derived: CDo 0.027 (aero_buildup_summary DRAG,CDo) + CDwbh.csv column flap 0, split equally as C_L.
+           CDDe (elevator) is on the stabilizer, CDbeta on the fin; kCDge not modelled. -->
+      <drag_coefficient>
+        <table x="alpha" x_unit="rad">
+          -0.0873 0.0311
+          -0.0698 0.0283
+          -0.0524 0.0271
+          -0.0349 0.0273
+          -0.0175 0.0290
+          0.0000 0.0322
+          0.0175 0.0369
+          0.0349 0.0432
+          0.0524 0.0510
+          0.0698 0.0604
+          0.0873 0.0712
+          0.1047 0.0836
+          0.1222 0.0976
+          0.1396 0.1130
+          0.1571 0.1232
+          0.1745 0.1339
+          0.1920 0.1450
+          0.2094 0.1568
+          0.2269 0.1694
+          0.2443 0.1835
+          0.2618 0.1997
+          0.2793 0.2052
+          0.2967 0.1986
+          0.3142 0.1888
+          0.3316 0.1745
+          0.3491 0.1367
+        </table>
+      </drag_coefficient>
+      <flaps>
+        <max_deflection unit="deg">30</max_deflection>  <!-- CLDf/CDDf/Cmdf tables end at 30 deg; 172P flaps 0-30 deg -->
+        <!-- CLDf.csv, same coefficient per half (on the half area). -->
+        <lift_coefficient>
+          <table x="deflection" x_unit="deg">
+             0 0.0000
+            10 0.2000
+            20 0.3000
+            30 0.3500
+          </table>
+        </lift_coefficient>
+        <!-- derived: CDDf.csv + [CDwbh(alpha = 0, flap) - CDwbh(alpha = 0, flap 0)] from CDwbh.csv:
+             10: 0.0070 + 0.0116, 20: 0.0120 + 0.0199, 30: 0.0180 + 0.0247. Our C_D(alpha) cannot depend on
+             the flap, so the flap columns of CDwbh enter only at their alpha = 0 difference (gap: their
+             growth with alpha, ~+0.01 at 15 deg, is lost). -->
+        <drag_coefficient>
+          <table x="deflection" x_unit="deg">
+             0 0.0000
+            10 0.0186
+            20 0.0319
+            30 0.0427
+          </table>
+        </drag_coefficient>
+        <!-- Cmdf.csv (on S c; per half on (S/2) c: the same coefficient) -->
+        <pitch_coefficient>
+          <table x="deflection" x_unit="deg">
+             0  0.0000
+            10 -0.0654
+            20 -0.0981
+            30 -0.1140
+          </table>
+        </pitch_coefficient>
+      </flaps>
+      <ailerons>
+        <!-- estimate: 17.5 deg, mean of the published 172 aileron travel 20 up / 15 down (TCDS 3A12,
+             quoted from memory, not in refdata); our model has one symmetric travel. -->
+        <max_deflection unit="deg">17.5</max_deflection>
+        <!-- derived from ClDa = 0.229 /rad (aero_buildup_summary ROLL,ClDa, on S b, per left-aileron rad):
+             the two halves change lift by +-dC_L q (S/2) delta at y = -+y_ac, rolling moment
+             2 y_ac q (S/2) dC_L delta = q S b C_lda delta  =>  dC_L = C_lda b / y_ac
+             = 0.229 * 35.8 / 7.876 = 1.041 /rad (on the half area). -->
+        <lift_per_deflection unit="1/rad">1.041</lift_per_deflection>
+        <!-- derived from Cnda = -0.0053 /rad (YAW,Cnda): adverse yaw from +-dC_D at +-y_ac,
+             N = -q S y_ac dC_D delta  =>  dC_D = -C_nda b / y_ac = 0.0053 * 35.8 / 7.876 = 0.0241 /rad. -->
+        <drag_per_deflection unit="1/rad">0.0241</drag_per_deflection>
+      </ailerons>
+    </half_wing>
+    <half_wing side="right">
+      <!-- AC: x, z = AERORP (geometry csv metrics,AERORP_x/_z = 43.2, 59.4 in; taken as the quarter chord
+           of the MAC): x_b = -(43.2 - 41) = -2.2 in, z_b = -(59.4 - 36.5) = -22.9 in.
+           y: derived: 0.44 of the semi-span 214.8 in (csv LEFT_TIP/RIGHT_TIP_y; b/2 = 17.9 ft) = 94.5 in.
+           The centre of lift of a half wing lies between 4/(3 pi) = 0.424 b/2 (elliptic loading) and
+           the area centroid of the C172 half wing (rectangular inboard, tapered outboard, taper ~0.67:
+           (1 + 2 lambda) / (3 (1 + lambda)) = 0.47 b/2 for a fully tapered one, 0.5 for a rectangle);
+           0.44 is chosen in that range. Check: two halves of lift slope 5.3/rad at y = 7.876 ft give
+           C_lp = -2 C_La (y/b)^2 = -0.52, JSBSim Clp = -0.484 (aero_buildup_summary ROLL,Clp). -->
+      <aerodynamic_centre unit="in">-2.2 94.5 -22.9</aerodynamic_centre>
+      <area unit="ft2">87</area>      <!-- derived: half of metrics,wingarea 174 ft2 -->
+      <chord unit="ft">4.9</chord>    <!-- metrics,chord 4.9 ft -->
+      <!-- CLwbh.csv (column stall-hyst-norm = 0; no hysteresis here). CLwbh is the WHOLE aircraft's
+           lift (wing + body + horizontal tail) on S = 174 ft2; each half carries q (S/2) C_L, i.e. the
+           same coefficient on half the area: the lift is split equally, the body's and the tail's lift
+           act at the wing halves (at AERORP in x) and the tail's lift has no alpha term of its own
+           (see horizontal_stabilizer). Ground effect (kCLge) is not modelled. -->
+      <lift_coefficient>
+        <table x="alpha" x_unit="rad">
+          -0.0900 -0.2200
+          0.0000  0.2500
+          0.0900  0.7300
+          0.1000  0.8300
+          0.1200  0.9200
+          0.1400  1.0200
+          0.1600  1.0800
+          0.1700  1.1300
+          0.1900  1.1900
+          0.2100  1.2500
+          0.2400  1.3500
+          0.2600  1.4400
+          0.2800  1.4700
+          0.3000  1.4300
+          0.3200  1.3800
+          0.3400  1.3000
+          0.3600  1.1500
+        </table>
+      </lift_coefficient>
+      <!-- derived: CDo 0.027 (aero_buildup_summary DRAG,CDo) + CDwbh.csv column flap 0, split equally as C_L.
+           CDDe (elevator) is on the stabilizer, CDbeta on the fin; kCDge not modelled. -->
+      <drag_coefficient>
+        <table x="alpha" x_unit="rad">
+          -0.0873 0.0311
+          -0.0698 0.0283
+          -0.0524 0.0271
+          -0.0349 0.0273
+          -0.0175 0.0290
+          0.0000 0.0322
+          0.0175 0.0369
+          0.0349 0.0432
+          0.0524 0.0510
+          0.0698 0.0604
+          0.0873 0.0712
+          0.1047 0.0836
+          0.1222 0.0976
+          0.1396 0.1130
+          0.1571 0.1232
+          0.1745 0.1339
+          0.1920 0.1450
+          0.2094 0.1568
+          0.2269 0.1694
+          0.2443 0.1835
+          0.2618 0.1997
+          0.2793 0.2052
+          0.2967 0.1986
+          0.3142 0.1888
+          0.3316 0.1745
+          0.3491 0.1367
+        </table>
+      </drag_coefficient>
+      <flaps>
+        <max_deflection unit="deg">30</max_deflection>  <!-- CLDf/CDDf/Cmdf tables end at 30 deg; 172P flaps 0-30 deg -->
+        <!-- CLDf.csv, same coefficient per half (on the half area). -->
+        <lift_coefficient>
+          <table x="deflection" x_unit="deg">
+             0 0.0000
+            10 0.2000
+            20 0.3000
+            30 0.3500
+          </table>
+        </lift_coefficient>
+        <!-- derived: CDDf.csv + [CDwbh(alpha = 0, flap) - CDwbh(alpha = 0, flap 0)] from CDwbh.csv:
+             10: 0.0070 + 0.0116, 20: 0.0120 + 0.0199, 30: 0.0180 + 0.0247. Our C_D(alpha) cannot depend on
+             the flap, so the flap columns of CDwbh enter only at their alpha = 0 difference (gap: their
+             growth with alpha, ~+0.01 at 15 deg, is lost). -->
+        <drag_coefficient>
+          <table x="deflection" x_unit="deg">
+             0 0.0000
+            10 0.0186
+            20 0.0319
+            30 0.0427
+          </table>
+        </drag_coefficient>
+        <!-- Cmdf.csv (on S c; per half on (S/2) c: the same coefficient) -->
+        <pitch_coefficient>
+          <table x="deflection" x_unit="deg">
+             0  0.0000
+            10 -0.0654
+            20 -0.0981
+            30 -0.1140
+          </table>
+        </pitch_coefficient>
+      </flaps>
+      <ailerons>
+        <!-- estimate: 17.5 deg, mean of the published 172 aileron travel 20 up / 15 down (TCDS 3A12,
+             quoted from memory, not in refdata); our model has one symmetric travel. -->
+        <max_deflection unit="deg">17.5</max_deflection>
+        <!-- derived from ClDa = 0.229 /rad (aero_buildup_summary ROLL,ClDa, on S b, per left-aileron rad):
+             the two halves change lift by +-dC_L q (S/2) delta at y = -+y_ac, rolling moment
+             2 y_ac q (S/2) dC_L delta = q S b C_lda delta  =>  dC_L = C_lda b / y_ac
+             = 0.229 * 35.8 / 7.876 = 1.041 /rad (on the half area). -->
+        <lift_per_deflection unit="1/rad">1.041</lift_per_deflection>
+        <!-- derived from Cnda = -0.0053 /rad (YAW,Cnda): adverse yaw from +-dC_D at +-y_ac,
+             N = -q S y_ac dC_D delta  =>  dC_D = -C_nda b / y_ac = 0.0053 * 35.8 / 7.876 = 0.0241 /rad. -->
+        <drag_per_deflection unit="1/rad">0.0241</drag_per_deflection>
+      </ailerons>
+    </half_wing>
+    <!-- PITCH: the JSBSim pitching-moment terms Cmo = 0.1 and Cmalpha = -1.8 /rad (aero_buildup_summary
+         PITCH,Cmo/Cmalpha, about AERORP on S cbar) are put into the fuselage's C_m(alpha) below, and the
+         tail is given only its elevator (no lift slope, no incidence): there was no time to choose a tail
+         lift slope and incidence that reproduce the trimmed C_m. So the static margin is JSBSim's, but the
+         tail's alpha contribution to lift is inside CLwbh, and pitch damping Cmq comes from the
+         constant-coefficient body at the end, not from the tail. -->
+    <horizontal_stabilizer>
+      <!-- x: csv metrics,htailarm 15.7 ft aft of AERORP: x_s = 43.2 + 188.4 = 231.6 in -> x_b = -190.6 in.
+           z: estimate: z_s = 28 in (about 20 in above the tail skid, csv TAIL_SKID_z = 8 in, at the
+           tailcone's top) -> z_b = 8.5 in. -->
+      <aerodynamic_centre unit="in">-190.6 0 8.5</aerodynamic_centre>
+      <area unit="ft2">21.9</area>  <!-- csv metrics,htailarea 21.9 ft2 (stabilizer + elevator) -->
+      <elevator>
+        <!-- estimate: 25 deg, between the published 172 elevator travel 28 up / 23 down (TCDS 3A12, from
+             memory, not in refdata); one symmetric travel in our model. -->
+        <max_deflection unit="deg">25</max_deflection>
+        <!-- derived to reproduce Cmde = -1.122 /rad (PITCH,Cmde, on S cbar) at the tail arm 15.7 ft:
+             dC_Lh = 1.122 * 174 * 4.9 / (21.9 * 15.7) = 2.782 /rad. Its lift on S is then 0.350 /rad,
+             JSBSim's CLDe is 0.43 /rad: the two JSBSim terms imply an arm of 12.8 ft, not 15.7 ft; the
+             moment is matched, the lift is 19 % low. JSBSim's Cmde uses the propwash dynamic pressure
+             (qbar-induced), not modelled here. -->
+        <lift_per_deflection unit="1/rad">2.782</lift_per_deflection>
+        <!-- derived: CDDe 0.06 /rad on S (DRAG,CDDe) -> 0.06 * 174 / 21.9 = 0.477 /rad on the tail area -->
+        <drag_per_deflection unit="1/rad">0.477</drag_per_deflection>
+      </elevator>
+    </horizontal_stabilizer>
+    <!-- YAW/SIDE: as in pitch, the static sideslip terms CYb, Clb, Cnb go into the fuselage; the fin gives
+         only the rudder and the sideslip drag. -->
+    <vertical_stabilizer>
+      <!-- estimate: the fin's AC at the horizontal tail's x (csv vtailarm is 0, unused by JSBSim) and
+           z_s = 60 in (about 32 in above the stabilizer) -> (-190.6, 0, -23.5) in. -->
+      <aerodynamic_centre unit="in">-190.6 0 -23.5</aerodynamic_centre>
+      <area unit="ft2">16.5</area>  <!-- csv metrics,vtailarea 16.5 ft2 -->
+      <!-- derived: CDbeta 0.17 per rad of |beta| on S (DRAG,CDbeta) -> 0.17 * 174 / 16.5 = 1.793 per rad
+           on the fin area: 0.6257 at |beta| = 0.349 rad -->
+      <drag_coefficient>
+        <table x="beta" x_unit="rad">
+          -0.349 0.6257
+           0.000 0.0000
+           0.349 0.6257
+        </table>
+      </drag_coefficient>
+      <rudder>
+        <!-- estimate: 16 deg, the published 172 rudder travel 16 deg 10 min each way (TCDS 3A12, from
+             memory, not in refdata) -->
+        <max_deflection unit="deg">16</max_deflection>
+        <!-- derived to reproduce Cndr = -0.043 /rad (YAW,Cndr, on S b) at the fin's arm 15.7 ft from AERORP:
+             0.043 * 174 * 35.8 / (16.5 * 15.7) = 1.034 /rad. Its side force on S is 0.098 /rad against
+             JSBSim's CYdr 0.187 /rad (the two imply an arm of 8.2 ft); the moment is matched. Cldr
+             (0.0147) is not reproduced: the fin's AC is only 0.6 in above AERORP. qbar-induced not modelled. -->
+        <side_force_per_deflection unit="1/rad">1.034</side_force_per_deflection>
+      </rudder>
+    </vertical_stabilizer>
+    <fuselage>
+      <!-- The JSBSim whole-aircraft moment terms not carried by the surfaces above, about AERORP
+           (43.2, 0, 59.4) in -> (-2.2, 0, -22.9), on S = 174 ft2 and reference length cbar = 4.9 ft. -->
+      <reference_point unit="in">-2.2 0 -22.9</reference_point>
+      <reference_area unit="ft2">174</reference_area>
+      <reference_length unit="ft">4.9</reference_length>
+      <!-- derived: Cmo + Cmalpha alpha = 0.1 - 1.8 alpha (PITCH,Cmo/Cmalpha), linear between -0.6 and
+           0.6 rad, held beyond -->
+      <pitch_coefficient>
+        <table x="alpha" x_unit="rad">
+          -0.6  1.18
+           0.6 -0.98
+        </table>
+      </pitch_coefficient>
+      <!-- CYb.csv, column flap 0 -->
+      <side_force_coefficient>
+        <table x="beta" x_unit="rad">
+          -0.349  0.137
+           0.000  0.000
+           0.349 -0.137
+        </table>
+      </side_force_coefficient>
+      <!-- derived: Clb.csv (on S b) times b / cbar = 35.8 / 4.9 = 7.3061 (our reference length is cbar):
+           0.0322 * 7.3061 = 0.2353 -->
+      <roll_coefficient>
+        <table x="beta" x_unit="rad">
+          -0.349  0.2353
+           0.000  0.0000
+           0.349 -0.2353
+        </table>
+      </roll_coefficient>
+      <!-- derived: Cnb.csv times b / cbar: 0.0205 * 7.3061 = 0.1498 -->
+      <yaw_coefficient>
+        <table x="beta" x_unit="rad">
+          -0.349 -0.1498
+           0.000  0.0000
+           0.349  0.1498
+        </table>
+      </yaw_coefficient>
+    </fuselage>
+    <!-- Rate damping not produced by the components: Cmq = -12.4 and Cnr = -0.0937 (PITCH,Cmq; YAW,Cnr),
+         about AERORP. Roll damping comes from the two half wings (see above), so none here.
+         Not modelled: CLq, CLadot, Cmadot, CYp, CYr, Clr, Cnp. -->
+    <constant_coefficient_body>
+      <reference_area unit="ft2">174</reference_area>  <!-- metrics,wingarea -->
+      <span unit="ft">35.8</span>                      <!-- metrics,wingspan -->
+      <chord unit="ft">4.9</chord>                     <!-- metrics,chord -->
+      <drag_coefficient>0</drag_coefficient>           <!-- the drag is on the half wings -->
+      <pitch_damping unit="1/rad">-12.4</pitch_damping>
+      <yaw_damping unit="1/rad">-0.0937</yaw_damping>
+      <min_airspeed unit="kt">10</min_airspeed>        <!-- estimate: keeps q c / 2V finite on the ground -->
+      <reference_point unit="in">-2.2 0 -22.9</reference_point>
+    </constant_coefficient_body>
+  </aerodynamics>
+  <!-- Gear: csv ground_reactions BOGEY:NOSE / LEFT_MAIN / RIGHT_MAIN: contact points (uncompressed), spring
+       LBS/FT, damping LBS/FT/SEC, friction static 0.8 / dynamic 0.5 / rolling 0.02, brake groups, max steer.
+       Attachment: estimate: 20 in straight above the contact (JSBSim has no strut geometry; the strut
+       direction is vertical in body axes). The STRUCTURE hard points (nose and tail skid, wing tips) are
+       not modelled. -->
+  <landing_gear>
+    <leg name="nose">
+      <!-- (-6.8, 0, -19.5) in -> (47.8, 0, 56) -->
+      <attachment unit="in">47.8 0 36</attachment>
+      <contact unit="in">47.8 0 56</contact>
+      <spring unit="lbf/ft">1800</spring>
+      <damping unit="lbf*s/ft">600</damping>
+      <friction><static>0.8</static><kinetic>0.5</kinetic><rolling>0.02</rolling></friction>
+      <max_steer unit="deg">10</max_steer>  <!-- csv BOGEY:NOSE_max_steer 10 DEG -->
+    </leg>
+    <leg name="left main">
+      <!-- (58.2, -43, -15.5) in -> (-17.2, -43, 52) -->
+      <attachment unit="in">-17.2 -43 32</attachment>
+      <contact unit="in">-17.2 -43 52</contact>
+      <spring unit="lbf/ft">5400</spring>
+      <damping unit="lbf*s/ft">1600</damping>
+      <friction><static>0.8</static><kinetic>0.5</kinetic><rolling>0.02</rolling></friction>
+      <brake group="left"/>   <!-- csv LEFT_MAIN_brake_group LEFT -->
+    </leg>
+    <leg name="right main">
+      <!-- (58.2, 43, -15.5) in -> (-17.2, 43, 52) -->
+      <attachment unit="in">-17.2 43 32</attachment>
+      <contact unit="in">-17.2 43 52</contact>
+      <spring unit="lbf/ft">5400</spring>
+      <damping unit="lbf*s/ft">1600</damping>
+      <friction><static>0.8</static><kinetic>0.5</kinetic><rolling>0.02</rolling></friction>
+      <brake group="right"/>  <!-- csv RIGHT_MAIN_brake_group RIGHT -->
+    </leg>
+  </landing_gear>
+  <propulsion>
+    <!-- csv propulsion,thruster_sense 1 (JSBSim: clockwise seen from behind) -->
+    <engine_propeller name="engine" rotation="clockwise">
+      <!-- csv propulsion,thruster_x/y/z = (-37.7, 0, 26.6) in -> (78.7, 0, 9.9) -->
+      <hub unit="in">78.7 0 9.9</hub>
+      <axis>1 0 0</axis>           <!-- estimate: along body x (JSBSim c172p thruster orientation not in refdata) -->
+      <gear_ratio>1</gear_ratio>   <!-- direct drive (IO-320 has no reduction gear) -->
+      <!-- propellers/jsbsim_propellers_summary.csv prop_75in2f ixx_slugft2 1.67: JSBSim spins up the shaft with
+           the propeller's Ixx alone; the crankshaft's own inertia (small beside it) is left out. -->
+      <shaft_inertia unit="slug*ft2">1.67</shaft_inertia>
+      <propeller_inertia unit="slug*ft2">1.67</propeller_inertia>
+      <catch_speed unit="rpm">300</catch_speed>  <!-- estimate: above cranking speed, below idle 550 rpm (engine csv idlerpm) -->
+      <stall_speed unit="rpm">200</stall_speed>  <!-- estimate: below the catch speed -->
+      <initial_speed unit="rpm">0</initial_speed>
+      <initially_running>false</initially_running>
+      <piston_engine>
+        <max_power unit="hp">160</max_power>       <!-- engine_eng_io320.csv maxhp -->
+        <rated_speed unit="rpm">2700</rated_speed> <!-- engine csv maxrpm -->
+        <min_manifold_pressure unit="inHg">10</min_manifold_pressure>    <!-- engine csv minmp -->
+        <max_manifold_pressure unit="inHg">28.5</max_manifold_pressure>  <!-- engine csv maxmp -->
+        <bsfc unit="lb/(hp*h)">0.32</bsfc>         <!-- engine csv bsfc -->
+        <single_magneto_loss>0.1</single_magneto_loss>  <!-- engine csv sparkfaildrop -->
+        <starter>
+          <!-- estimate: not in refdata; a typical 12 V light-aircraft starter, ~64 ft lbf stall torque at the
+               crankshaft, cranking freely near 1100 rpm. -->
+          <stall_torque unit="ft*lbf">64</stall_torque>
+          <free_speed unit="rpm">1100</free_speed>
+        </starter>
+      </piston_engine>
+      <propeller>
+        <diameter unit="in">75</diameter>  <!-- jsbsim_propellers_summary.csv prop_75in2f diameter 75 IN -->
+        <!-- prop_75in2f_C_THRUST.csv, copied unchanged -->
+        <thrust_coefficient>
+          <table x="J">
+            0.0 0.073
+            0.1 0.073
+            0.2 0.072
+            0.3 0.071
+            0.4 0.069
+            0.5 0.066
+            0.6 0.062
+            0.7 0.055
+            0.8 0.045
+            0.9 0.034
+            1.0 0.024
+            1.1 0.013
+            1.2 -0.006
+            1.3 -0.013
+            1.4 -0.024
+            1.5 -0.034
+            1.6 -0.045
+            1.7 -0.055
+            1.8 -0.062
+            1.9 -0.066
+            2.0 -0.069
+            2.1 -0.071
+            2.2 -0.072
+            2.3 -0.073
+            5.0 -0.073
+          </table>
+        </thrust_coefficient>
+        <!-- prop_75in2f_C_POWER.csv, copied unchanged -->
+        <power_coefficient>
+          <table x="J">
+            0.0 0.0660
+            0.1 0.0700
+            0.2 0.0700
+            0.3 0.0660
+            0.4 0.0600
+            0.5 0.0530
+            0.6 0.0501
+            0.7 0.0469
+            0.8 0.0426
+            0.9 0.0360
+            1.0 0.0282
+            1.1 0.0191
+            1.2 0.0155
+            1.3 0.0191
+            1.4 0.0282
+            1.5 0.0360
+            1.6 0.0426
+            1.7 0.0469
+            1.8 0.0501
+            1.9 0.0516
+            2.0 0.0525
+            2.1 0.0525
+            2.2 0.0522
+            2.3 0.0511
+            2.4 0.0504
+            5.0 0.0493
+          </table>
+        </power_coefficient>
+        <!-- prop_75in2f_CT_MACH.csv -->
+        <thrust_factor>
+          <table x="tip_mach">
+            0.85 1.0
+            1.05 0.8
+          </table>
+        </thrust_factor>
+        <!-- prop_75in2f_CP_MACH.csv -->
+        <power_factor>
+          <table x="tip_mach">
+            0.85 1.0
+            1.05 1.8
+            2.00 1.4
+          </table>
+        </power_factor>
+      </propeller>
+    </engine_propeller>
+  </propulsion>
+  <!-- published figures, Cessna 172P POH (normal category): +3.8 / -1.52 g, V_NE 158 KIAS -->
+  <limits>
+    <max_load_factor>3.8</max_load_factor>
+    <min_load_factor>-1.52</min_load_factor>
+    <never_exceed_speed unit="kt">158</never_exceed_speed>
+  </limits>
+</vehicle>
