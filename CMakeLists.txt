@@ -8,6 +8,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 
 option(FLIGHTSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FLIGHTSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(FLIGHTSIM_BUILD_GUI "Build the scene (OSG), input (SDL2) and desktop (Qt) parts" ON)
 option(FLIGHTSIM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 set(FLIGHTSIM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address;undefined or thread")
 set(FLIGHTSIM_REFDATA_DIR "${CMAKE_SOURCE_DIR}/../shared/refdata" CACHE PATH
@@ -26,6 +27,9 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(fdm)
 add_subdirectory(app)
+if(FLIGHTSIM_BUILD_GUI)
+  add_subdirectory(gui)
+endif()
 
 if(FLIGHTSIM_BUILD_TESTS)
   enable_testing()

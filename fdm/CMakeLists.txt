@@ -11,3 +11,8 @@ target_compile_definitions(fdm PUBLIC FLIGHTSIM_VERSION="${PROJECT_VERSION}")
 file(GLOB FDM_RT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/rt/*.cpp)
 add_library(fdm_rt STATIC ${FDM_RT_SOURCES})
 target_link_libraries(fdm_rt PUBLIC fdm Threads::Threads PRIVATE flightsim_options)
+
+# Flight recording: the recorder, its file format, replay and exports (no Qt, OSG or SDL).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/record/CMakeLists.txt)
+  add_subdirectory(src/record)
+endif()

@@ -36,6 +36,15 @@ add_executable(cli_tests ${CLI_TEST_SOURCES})
 target_link_libraries(cli_tests PRIVATE test_support flightsim_cli GTest::gtest_main flightsim_options)
 gtest_discover_tests(cli_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "cli")
 
+# Suites of the other parts, each in its own folder with its own CMakeLists.txt.
+foreach(part record scene input)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    if(part STREQUAL "record" OR FLIGHTSIM_BUILD_GUI)
+      add_subdirectory(${part})
+    endif()
+  endif()
+endforeach()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
 endif()
