@@ -30,6 +30,11 @@ void PropulsionUnit::initialize(std::span<double> x, std::span<double> d) const 
   d[0] = p_.initially_running ? 1.0 : 0.0;
 }
 
+void PropulsionUnit::initialize_in_flight(std::span<double> x, std::span<double> d) const {
+  x[0] = 0.85 * engine_.parameters().rated_omega_rad_s;
+  d[0] = 1.0;
+}
+
 PropulsionUnit::Output PropulsionUnit::evaluate(const FlightConditions& c, double omega_engine, bool running) const {
   Output o;
   o.engine = engine_.evaluate(engine_inputs(c.controls, running), omega_engine, c.air);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace fdm {
 
@@ -43,8 +44,12 @@ void Simulation::reset() {
 void Simulation::reposition(const InitialConditions& ic) {
   ic_ = ic;
   state_ = initial_state(ic_, env_);
-  state_.components = vehicle_->initial_continuous_states();
-  discrete_ = vehicle_->initial_discrete_states();
+  Vehicle::ComponentStart start = vehicle_->component_start(ic_.in_flight);
+  state_.components = ic_.component_states ? *ic_.component_states : start.continuous;
+  if (state_.components.size() != start.continuous.size())
+    throw std::invalid_argument("simulation: the initial conditions have " + std::to_string(state_.components.size()) +
+                                " component states, the vehicle " + std::to_string(start.continuous.size()));
+  discrete_ = std::move(start.discrete);
 }
 
 void Simulation::change_vehicle(std::shared_ptr<const Vehicle> vehicle) {
@@ -55,15 +60,20 @@ void Simulation::change_vehicle(std::shared_ptr<const Vehicle> vehicle) {
   discrete_ = vehicle_->initial_discrete_states();
 }
 
-RigidBodyDerivative Simulation::derivative(const RigidBodyState& s, const Controls& controls) const {
-  const FlightConditions c = flight_conditions(s, env_, controls);
-  if (vehicle_->continuous_state_count() == 0 && vehicle_->discrete_state_count() == 0)  // no component state
-    return rigid_body_derivative(s, c.T_ecef_from_body, vehicle_->mass(), vehicle_->forces(c), env_.earth);
+RigidBodyDerivative vehicle_derivative(const Vehicle& vehicle, const Environment& env, const RigidBodyState& s,
+                                       const Controls& controls, std::span<const double> discrete) {
+  const FlightConditions c = flight_conditions(s, env, controls);
+  if (vehicle.continuous_state_count() == 0 && vehicle.discrete_state_count() == 0)  // no component state
+    return rigid_body_derivative(s, c.T_ecef_from_body, vehicle.mass(), vehicle.forces(c), env.earth);
   ComponentStates components_dot;
-  const ForcesMoments f = vehicle_->forces(c, s.components, discrete_, components_dot);
-  RigidBodyDerivative d = rigid_body_derivative(s, c.T_ecef_from_body, vehicle_->mass(), f, env_.earth);
+  const ForcesMoments f = vehicle.forces(c, s.components, discrete, components_dot);
+  RigidBodyDerivative d = rigid_body_derivative(s, c.T_ecef_from_body, vehicle.mass(), f, env.earth);
   d.components_dot = components_dot;
   return d;
+}
+
+RigidBodyDerivative Simulation::derivative(const RigidBodyState& s, const Controls& controls) const {
+  return vehicle_derivative(*vehicle_, env_, s, controls, discrete_);
 }
 
 void Simulation::step(const Controls& controls) {

@@ -52,29 +52,28 @@ void Vehicle::update(const FlightConditions& c, const ComponentStates& x, std::s
   }
 }
 
-void Vehicle::initialize(ComponentStates& x, std::vector<double>& d) const {
+void Vehicle::initialize(ComponentStates& x, std::vector<double>& d, bool in_flight) const {
   x = ComponentStates::Zero(static_cast<Eigen::Index>(continuous_count_));
   d.assign(discrete_count_, 0.0);
   const std::span<double> xs(x.data(), continuous_count_);
   for (std::size_t i = 0; i < force_models_.size(); ++i) {
     const Slice& s = slices_[i];
-    force_models_[i]->initialize(xs.subspan(s.continuous_offset, s.continuous_count),
-                                 std::span<double>(d).subspan(s.discrete_offset, s.discrete_count));
+    const std::span<double> xi = xs.subspan(s.continuous_offset, s.continuous_count);
+    const std::span<double> di = std::span<double>(d).subspan(s.discrete_offset, s.discrete_count);
+    if (in_flight)
+      force_models_[i]->initialize_in_flight(xi, di);
+    else
+      force_models_[i]->initialize(xi, di);
   }
 }
 
-ComponentStates Vehicle::initial_continuous_states() const {
-  ComponentStates x;
-  std::vector<double> d;
-  initialize(x, d);
-  return x;
-}
+ComponentStates Vehicle::initial_continuous_states() const { return component_start(false).continuous; }
+std::vector<double> Vehicle::initial_discrete_states() const { return component_start(false).discrete; }
 
-std::vector<double> Vehicle::initial_discrete_states() const {
-  ComponentStates x;
-  std::vector<double> d;
-  initialize(x, d);
-  return d;
+Vehicle::ComponentStart Vehicle::component_start(bool in_flight) const {
+  ComponentStart start;
+  initialize(start.continuous, start.discrete, in_flight);
+  return start;
 }
 
 }  // namespace fdm

@@ -29,6 +29,11 @@ class ForceModel {
   virtual std::size_t discrete_state_count() const { return 0; }
   /// Their values at the initial conditions.
   virtual void initialize(std::span<double> /*continuous*/, std::span<double> /*discrete*/) const {}
+  /// Their values for a start in steady flight (engines running at a typical speed): the starting
+  /// point of a trim, or a reposition in the air. By default the same as initialize().
+  virtual void initialize_in_flight(std::span<double> continuous, std::span<double> discrete) const {
+    initialize(continuous, discrete);
+  }
 
   /// Forces and moments, given the component's states; writes the derivatives of its continuous
   /// states into `continuous_dot`. Pure. By default a stateless compute().

@@ -40,6 +40,8 @@ class PropulsionUnit final : public ForceModel {
   std::size_t continuous_state_count() const override { return 1; }  // omega_engine
   std::size_t discrete_state_count() const override { return 1; }    // running (0 or 1)
   void initialize(std::span<double> continuous, std::span<double> discrete) const override;
+  /// Running at 85 % of the engine's rated speed.
+  void initialize_in_flight(std::span<double> continuous, std::span<double> discrete) const override;
   ForcesMoments compute_with_state(const FlightConditions& c, std::span<const double> continuous,
                                    std::span<const double> discrete, std::span<double> continuous_dot) const override;
   void update(const FlightConditions& c, std::span<const double> continuous, std::span<double> discrete,

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 
 #include "fdm/controls.h"
 #include "fdm/environment.h"
@@ -23,10 +24,19 @@ struct InitialConditions {
   AeroAngles airspeed_angles;
   EulerAngles attitude;                                      // relative to local NED
   Eigen::Vector3d omega_body_rps = Eigen::Vector3d::Zero();  // relative to inertial space
+  /// The components start as in steady flight (engines running: ForceModel::initialize_in_flight)
+  /// rather than at rest; a trimmed start also gives their continuous states (shaft speeds).
+  bool in_flight = false;
+  std::optional<ComponentStates> component_states;
 };
 
-/// The rigid-body state that the initial conditions describe.
+/// The rigid-body state that the initial conditions describe (without the component states).
 RigidBodyState initial_state(const InitialConditions& ic, const Environment& env);
+
+/// The derivative of the state of a vehicle whose components are in the discrete states
+/// `discrete`: a pure function of its arguments (what RK4 evaluates four times per step).
+RigidBodyDerivative vehicle_derivative(const Vehicle& vehicle, const Environment& env, const RigidBodyState& s,
+                                       const Controls& controls, std::span<const double> discrete);
 
 class Simulation {
  public:

@@ -42,6 +42,13 @@ class Vehicle {
   std::size_t discrete_state_count() const { return discrete_count_; }
   ComponentStates initial_continuous_states() const;
   std::vector<double> initial_discrete_states() const;
+  /// Both, for a start on the ground or at rest (false) or in steady flight (true: engines
+  /// running, see ForceModel::initialize_in_flight).
+  struct ComponentStart {
+    ComponentStates continuous;
+    std::vector<double> discrete;
+  };
+  ComponentStart component_start(bool in_flight) const;
 
  private:
   std::string name_;
@@ -49,7 +56,7 @@ class Vehicle {
   MassProperties mass_;
   std::vector<std::unique_ptr<ForceModel>> force_models_;
   Limits limits_;
-  void initialize(ComponentStates& x, std::vector<double>& d) const;
+  void initialize(ComponentStates& x, std::vector<double>& d, bool in_flight) const;
 
   // Where each model's states start in the vehicle's state vectors.
   struct Slice {
