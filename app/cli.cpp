@@ -11,7 +11,9 @@
 #include <thread>
 #include <vector>
 
+#include "cli_support.h"
 #include "csv.h"
+#include "trim_cli.h"
 #include "fdm/atmosphere.h"
 #include "fdm/file_error.h"
 #include "fdm/geodesy.h"
@@ -33,6 +35,9 @@ constexpr const char* kUsage =
     "                                      on the FDM thread), write its trajectory (CSV, one row per\n"
     "                                      output interval) and print a summary\n"
     "  demo                                run the demo flight (a cannonball shot along the equator)\n"
+    "  trim --aircraft NAME (--tas-mps V | --cas-mps V) (--climb-mps C | --throttle T) [options]\n"
+    "                                      solve steady flight (any two of speed, climb, throttle;\n"
+    "                                      see `flightsim trim --help`) and print key=value lines\n"
     "  atmosphere [--geopotential] ALT_M...  US Standard Atmosphere 1976 at the given altitudes\n"
     "  geodetic LAT_DEG LON_DEG H_M        WGS-84 geodetic coordinates to ECEF\n"
     "  ecef X_M Y_M Z_M                    ECEF to WGS-84 geodetic coordinates\n"
@@ -40,24 +45,6 @@ constexpr const char* kUsage =
     "options:\n"
     "  -h, --help                          print this help and exit\n"
     "  --version                           print the version and exit\n";
-
-struct UsageError {
-  std::string message;
-};
-
-double parse_number(std::string_view s, const char* what) {
-  double v = 0.0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(v))
-    throw UsageError{std::string(what) + ": expected a number, found '" + std::string(s) + "'"};
-  return v;
-}
-
-std::vector<double> parse_numbers(const std::vector<std::string_view>& args, const char* what) {
-  std::vector<double> v;
-  for (auto a : args) v.push_back(parse_number(a, what));
-  return v;
-}
 
 int cmd_atmosphere(std::vector<std::string_view> args, std::ostream& out) {
   bool geopotential = false;
@@ -236,6 +223,7 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
     if (cmd == "atmosphere") return cmd_atmosphere(args, out);
     if (cmd == "geodetic") return cmd_geodetic(args, out);
     if (cmd == "ecef") return cmd_ecef(args, out);
+    if (cmd == "trim") return cmd_trim(args, out);
     throw UsageError{"unknown command '" + std::string(cmd) + "'"};
   } catch (const UsageError& e) {
     err << "flightsim: " << e.message << "\n\n" << kUsage;

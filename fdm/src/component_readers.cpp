@@ -184,17 +184,22 @@ bool boolean(const XmlDocument& doc, const XmlElement& e) {
 }
 
 // A maximum deflection: 0 to 90 deg.
-double max_deflection(const XmlDocument& doc, const XmlElement& parent) {
-  const double v = doc.child_number(parent, "max_deflection", Quantity::Angle);
-  if (!(v >= 0.0 && v <= kRightAngle))
-    doc.fail(doc.child(parent, "max_deflection"), "a deflection from 0 to 90 deg", format_number(v) + " rad");
+double deflection_limit(const XmlDocument& doc, const XmlElement& e) {
+  const double v = doc.number(e, Quantity::Angle);
+  if (!(v >= 0.0 && v <= kRightAngle)) doc.fail(e, "a deflection from 0 to 90 deg", format_number(v) + " rad");
   return v;
 }
+double max_deflection(const XmlDocument& doc, const XmlElement& parent) {
+  return deflection_limit(doc, doc.child(parent, "max_deflection"));
+}
 
-// <elevator>, <ailerons>, ...: the maximum deflection and one effect per radian (required).
+// <elevator>, <ailerons>, ...: the maximum deflection (the negative one may differ) and one
+// effect per radian (required).
 ControlSurface read_control(const XmlDocument& doc, const XmlElement& e, const char* effect) {
   ControlSurface s;
   s.max_deflection_rad = max_deflection(doc, e);
+  const XmlElement* negative = doc.optional_child(e, "max_negative_deflection");
+  s.max_negative_deflection_rad = negative ? deflection_limit(doc, *negative) : s.max_deflection_rad;
   s.effect_per_rad = doc.child_number(e, effect, Quantity::PerAngle);
   return s;
 }
@@ -266,7 +271,7 @@ std::unique_ptr<ForceModel> read_half_wing(const XmlDocument& doc, const XmlElem
     d.flap_pitch = optional_coefficient(doc, *f, "pitch_coefficient", kDeflection);
   }
   if (const XmlElement* a = doc.optional_child(e, "ailerons")) {
-    doc.allow_only(*a, {"max_deflection", "lift_per_deflection", "drag_per_deflection"});
+    doc.allow_only(*a, {"max_deflection", "max_negative_deflection", "lift_per_deflection", "drag_per_deflection"});
     d.aileron_lift = read_control(doc, *a, "lift_per_deflection");
     d.aileron_drag_per_rad = doc.optional_child_number(*a, "drag_per_deflection", Quantity::PerAngle).value_or(0.0);
   }
@@ -287,12 +292,12 @@ std::unique_ptr<ForceModel> read_horizontal_stabilizer(const XmlDocument& doc, c
   d.lift = optional_coefficient(doc, e, "lift_coefficient", kAlpha);
   d.drag = optional_coefficient(doc, e, "drag_coefficient", kAlpha);
   if (const XmlElement* el = doc.optional_child(e, "elevator")) {
-    doc.allow_only(*el, {"max_deflection", "lift_per_deflection", "drag_per_deflection"});
+    doc.allow_only(*el, {"max_deflection", "max_negative_deflection", "lift_per_deflection", "drag_per_deflection"});
     d.elevator = read_control(doc, *el, "lift_per_deflection");
     d.elevator_drag_per_rad = doc.optional_child_number(*el, "drag_per_deflection", Quantity::PerAngle).value_or(0.0);
   }
   if (const XmlElement* t = doc.optional_child(e, "trim_tab")) {
-    doc.allow_only(*t, {"max_deflection", "lift_per_deflection"});
+    doc.allow_only(*t, {"max_deflection", "max_negative_deflection", "lift_per_deflection"});
     d.trim = read_control(doc, *t, "lift_per_deflection");
   }
   return construct(doc, e, [&] { return std::make_unique<Stabilizer>(std::move(d)); });
@@ -307,7 +312,7 @@ std::unique_ptr<ForceModel> read_vertical_stabilizer(const XmlDocument& doc, con
   d.side_force = optional_coefficient(doc, e, "side_force_coefficient", kBeta);
   d.drag = optional_coefficient(doc, e, "drag_coefficient", kBeta);
   if (const XmlElement* r = doc.optional_child(e, "rudder")) {
-    doc.allow_only(*r, {"max_deflection", "side_force_per_deflection"});
+    doc.allow_only(*r, {"max_deflection", "max_negative_deflection", "side_force_per_deflection"});
     d.rudder = read_control(doc, *r, "side_force_per_deflection");
   }
   return construct(doc, e, [&] { return std::make_unique<Stabilizer>(std::move(d)); });

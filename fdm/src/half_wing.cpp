@@ -8,8 +8,8 @@ HalfWing::HalfWing(HalfWingData d) : d_(std::move(d)) {
 }
 
 double HalfWing::aileron_deflection_rad(const Controls& controls) const {
-  const double right_stick_down = d_.aileron_lift.deflection_rad(controls.roll);  // left aileron's
-  return d_.side == WingSide::Left ? right_stick_down : -right_stick_down;
+  // Right stick: the left aileron goes down (positive), the right one up; each within its travel.
+  return d_.aileron_lift.deflection_rad(d_.side == WingSide::Left ? controls.roll : -controls.roll);
 }
 
 Coefficients HalfWing::coefficients(const AeroAngles& local, const Controls& controls) const {

@@ -34,8 +34,20 @@ double calibrated_airspeed_mps(double mach, double p) {
   return m0 * Atmosphere::kSeaLevelSpeedOfSound_mps;
 }
 
-InstrumentData instrument_data(const Simulation& sim) {
-  const FlightConditions c = sim.conditions();
+double true_airspeed_from_calibrated_mps(double cas_mps, const AtmosphereState& air) {
+  // calibrated_airspeed_mps rises monotonically with the Mach number: bisect (60 halvings).
+  double lo = 0.0, hi = 10.0;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (calibrated_airspeed_mps(mid, air.pressure_Pa) < cas_mps ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi) * air.speed_of_sound_mps;
+}
+
+InstrumentData instrument_data(const Simulation& sim) { return instrument_data(sim, sim.controls()); }
+
+InstrumentData instrument_data(const Simulation& sim, const Controls& controls) {
+  const FlightConditions c = sim.conditions(controls);
   InstrumentData d;
   d.true_airspeed_mps = c.tas_mps;
   d.static_pressure_Pa = c.air.pressure_Pa;
@@ -56,6 +68,12 @@ InstrumentData instrument_data(const Simulation& sim) {
       sim.vehicle().mass().mass_kg;
   d.slip_mps2 = specific.y();
   d.load_factor = -specific.z() / kG0;
+  const ComponentReadings r = sim.vehicle().read(c, sim.state().components, sim.discrete_states());
+  d.engine_rpm = r.engine_rpm;
+  d.rotor_rpm = r.rotor_rpm;
+  d.manifold_pressure_Pa = r.manifold_pressure_Pa;
+  d.engine_power_W = r.engine_power_W;
+  d.fuel_flow_kg_s = r.fuel_flow_kg_s;
   return d;
 }
 

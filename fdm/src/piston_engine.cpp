@@ -26,9 +26,14 @@ PistonEngine::PistonEngine(const PistonEngineParameters& p) : p_(p) {
 
 double PistonEngine::manifold_pressure_Pa(double throttle, double omega_rad_s, double ambient_pressure_Pa) const {
   const double rpm = std::abs(omega_rad_s) / p_.rated_omega_rad_s * kSpecRatedRpm;  // scaled, as in evaluate()
-  const double map = ambient_pressure_Pa + (156.9411 * std::clamp(throttle, 0.0, 1.0) - 158.8034) * rpm;  // (2.214)
-  // std::clamp would pass a NaN through; fmax/fmin do not.
-  return std::fmin(std::fmax(map, p_.min_manifold_pressure_Pa), p_.max_manifold_pressure_Pa);
+  // (2.214) at full throttle: a drop of 1.86 Pa per rpm below ambient; std::clamp would pass a NaN
+  // through, fmax/fmin do not.
+  const double full = std::fmin(ambient_pressure_Pa + (156.9411 - 158.8034) * rpm, p_.max_manifold_pressure_Pa);
+  // Closed throttle: the engine's minimum (idle) manifold pressure, scaled with the ambient pressure
+  // (the leak past a closed throttle plate is proportional to the pressure upstream of it).
+  const double closed = p_.min_manifold_pressure_Pa * ambient_pressure_Pa / Atmosphere::kSeaLevelPressure_Pa;
+  const double throttle_01 = std::fmin(std::fmax(throttle, 0.0), 1.0);
+  return std::fmax(closed + (full - closed) * throttle_01, closed);
 }
 
 double PistonEngine::fuel_air_ratio(double mixture, double density_kg_m3) {

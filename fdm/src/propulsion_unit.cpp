@@ -1,6 +1,9 @@
 #include "fdm/propulsion_unit.h"
 
+#include <algorithm>
 #include <stdexcept>
+
+#include "fdm/units.h"
 
 namespace fdm {
 
@@ -69,6 +72,17 @@ void PropulsionUnit::update(const FlightConditions& c, std::span<const double> x
     d[0] = sparks && burns && omega >= p_.stall_omega_rad_s ? 1.0 : 0.0;
   else
     d[0] = sparks && burns && omega > p_.catch_omega_rad_s ? 1.0 : 0.0;
+}
+
+void PropulsionUnit::read(const FlightConditions& c, std::span<const double> x, std::span<const double> d,
+                          ComponentReadings& readings) const {
+  const bool running = d[0] > 0.5;
+  const Output o = evaluate(c, x[0], running);
+  if (readings.engine_rpm == 0.0) readings.engine_rpm = x[0] / units::rpm_rad_s;
+  readings.engine_power_W += o.engine.net_power_W;
+  readings.manifold_pressure_Pa = std::max(readings.manifold_pressure_Pa, o.engine.manifold_pressure_Pa);
+  readings.fuel_flow_kg_s += o.engine.fuel_flow_kg_s;
+  readings.engines_running += running ? 1 : 0;
 }
 
 }  // namespace fdm

@@ -10,7 +10,7 @@ Vehicle::Vehicle(std::string name, std::vector<MassElement> mass_elements,
     : name_(std::move(name)),
       mass_elements_(std::move(mass_elements)),
       mass_(MassProperties::from_elements(mass_elements_)),
-      force_models_(std::move(force_models)),
+      force_models_(std::make_move_iterator(force_models.begin()), std::make_move_iterator(force_models.end())),
       limits_(limits) {
   for (const auto& m : force_models_) {
     slices_.push_back({continuous_count_, m->continuous_state_count(), discrete_count_, m->discrete_state_count()});
@@ -20,6 +20,23 @@ Vehicle::Vehicle(std::string name, std::vector<MassElement> mass_elements,
   if (continuous_count_ > static_cast<std::size_t>(kMaxComponentStates))
     throw std::invalid_argument("the vehicle's components have more than " + std::to_string(kMaxComponentStates) +
                                 " continuous states");
+}
+
+Vehicle Vehicle::with_mass_elements(std::vector<MassElement> elements) const {
+  Vehicle v = *this;
+  v.mass_elements_ = std::move(elements);
+  v.mass_ = MassProperties::from_elements(v.mass_elements_);
+  return v;
+}
+
+Vehicle Vehicle::with_total_mass(double mass_kg) const {
+  std::vector<MassElement> elements = mass_elements_;
+  MassElement adjustment;
+  adjustment.name = "mass adjustment at the centre of mass";
+  adjustment.mass_kg = mass_kg - mass_.mass_kg;
+  adjustment.cm_body_m = mass_.cm_body_m();
+  elements.push_back(adjustment);
+  return with_mass_elements(std::move(elements));
 }
 
 ForcesMoments Vehicle::forces(const FlightConditions& c) const {
@@ -50,6 +67,17 @@ void Vehicle::update(const FlightConditions& c, const ComponentStates& x, std::s
     force_models_[i]->update(c, xs.subspan(s.continuous_offset, s.continuous_count),
                              d.subspan(s.discrete_offset, s.discrete_count), dt_s);
   }
+}
+
+ComponentReadings Vehicle::read(const FlightConditions& c, const ComponentStates& x, std::span<const double> d) const {
+  const std::span<const double> xs(x.data(), static_cast<std::size_t>(x.size()));
+  ComponentReadings readings;
+  for (std::size_t i = 0; i < force_models_.size(); ++i) {
+    const Slice& s = slices_[i];
+    force_models_[i]->read(c, xs.subspan(s.continuous_offset, s.continuous_count),
+                           d.subspan(s.discrete_offset, s.discrete_count), readings);
+  }
+  return readings;
 }
 
 void Vehicle::initialize(ComponentStates& x, std::vector<double>& d, bool in_flight) const {

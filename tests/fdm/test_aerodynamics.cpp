@@ -242,7 +242,7 @@ TEST(HalfWing, RollRateAdverseYaw) {
 TEST(HalfWing, AileronRollsAndYawsAdversely) {
   fdm::HalfWingData l = half_wing(fdm::WingSide::Left), r = half_wing(fdm::WingSide::Right);
   for (fdm::HalfWingData* d : {&l, &r}) {
-    d->aileron_lift = {20.0 * kDeg, 2.0};
+    d->aileron_lift = fdm::ControlSurface::symmetric(20.0 * kDeg, 2.0);
     d->aileron_drag_per_rad = 0.05;
   }
   const fdm::HalfWing left(l), right(r);
@@ -297,8 +297,8 @@ fdm::StabilizerData horizontal_tail() {
   d.area_m2 = 2.0;
   d.lift = linear(4.0);
   d.drag = Coefficient::constant(0.01);
-  d.elevator = {25.0 * kDeg, 0.6};
-  d.trim = {10.0 * kDeg, 0.3};
+  d.elevator = fdm::ControlSurface::symmetric(25.0 * kDeg, 0.6);
+  d.trim = fdm::ControlSurface::symmetric(10.0 * kDeg, 0.3);
   return d;
 }
 
@@ -345,7 +345,7 @@ fdm::StabilizerData fin() {
   d.area_m2 = 1.2;
   d.side_force = linear(-3.0);
   d.drag = Coefficient::constant(0.01);
-  d.rudder = {20.0 * kDeg, 1.5};
+  d.rudder = fdm::ControlSurface::symmetric(20.0 * kDeg, 1.5);
   return d;
 }
 

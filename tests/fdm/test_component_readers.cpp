@@ -55,7 +55,7 @@ fdm::HalfWingData left_wing() {
   d.flap_lift = deg_table({0, 10, 30}, {0, 0.2, 0.5});
   d.flap_drag = deg_table({0, 30}, {0, 0.06});
   d.flap_pitch = Coefficient::constant(-0.05);
-  d.aileron_lift = {15 * kDeg, 0.5};
+  d.aileron_lift = fdm::ControlSurface::symmetric(15 * kDeg, 0.5);
   d.aileron_drag_per_rad = 0.0005 / kDeg;
   return d;
 }
@@ -69,7 +69,7 @@ fdm::HalfWingData right_wing() {
   d.chord_m = 1.5;
   d.tables.lift = Table1D({-0.17453292519943295, 0, 0.27925268031909273, 0.3490658503988659}, {-0.6, 0.3, 1.5, 1.2});
   d.tables.drag = Coefficient::constant(0.03);
-  d.aileron_lift = {15 * kDeg, 0.5};
+  d.aileron_lift = fdm::ControlSurface::symmetric(15 * kDeg, 0.5);
   return d;
 }
 
@@ -82,9 +82,9 @@ fdm::StabilizerData horizontal_tail() {
   d.downwash_per_alpha = 0.35;
   d.lift = deg_table({-20, 20}, {-1.2, 1.2});
   d.drag = Coefficient::constant(0.01);
-  d.elevator = {25 * kDeg, 2.1};
+  d.elevator = fdm::ControlSurface::symmetric(25 * kDeg, 2.1);
   d.elevator_drag_per_rad = 0.05;
-  d.trim = {10 * kDeg, 0.4};
+  d.trim = fdm::ControlSurface::symmetric(10 * kDeg, 0.4);
   return d;
 }
 
@@ -95,7 +95,7 @@ fdm::StabilizerData vertical_tail() {
   d.area_m2 = 1.7;
   d.side_force = deg_table({-20, 20}, {1.0, -1.0});
   d.drag = Coefficient::constant(0.012);
-  d.rudder = {16 * kDeg, 1.3};
+  d.rudder = fdm::ControlSurface::symmetric(16 * kDeg, 1.3);
   return d;
 }
 

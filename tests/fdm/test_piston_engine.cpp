@@ -50,9 +50,11 @@ PistonEngineInputs full_throttle_best_power(const fdm::AtmosphereState& air) {
 }
 
 // The spec's equations written out again, for a 2700 rpm engine, best-power mixture (F_p = 1).
+// (2.214) at full throttle, as corrected in piston_engine.h for part throttle.
 double spec_map_Pa(const fdm::PistonEngineParameters& p, double throttle, double rpm, double ambient_Pa) {
-  const double map = ambient_Pa + (156.9411 * throttle - 158.8034) * rpm;  // (2.214)
-  return std::min(std::max(map, p.min_manifold_pressure_Pa), p.max_manifold_pressure_Pa);
+  const double full = std::min(ambient_Pa + (156.9411 - 158.8034) * rpm, p.max_manifold_pressure_Pa);
+  const double closed = p.min_manifold_pressure_Pa * ambient_Pa / fdm::Atmosphere::kSeaLevelPressure_Pa;
+  return closed + (full - closed) * throttle;
 }
 double spec_net_power_W(const fdm::PistonEngineParameters& p, double map_Pa, double rpm) {
   const double ps = p.max_power_W * map_Pa * (7.198759595625e-9 * rpm - 1.84583579375e-6);  // (2.216)
@@ -68,11 +70,20 @@ TEST(PistonEngine, ManifoldPressure) {
   EXPECT_GT(map, p.min_manifold_pressure_Pa);
   EXPECT_LT(map, p.max_manifold_pressure_Pa);
   EXPECT_NEAR(map / sea_level().pressure_Pa, 1.0, 0.05);
-  // At low rpm full throttle would exceed the 28.5 inHg maximum, closed throttle goes negative by (2.214) alone.
+  // At low rpm full throttle would exceed the 28.5 inHg maximum.
   EXPECT_EQ(e.manifold_pressure_Pa(1.0, rad_s(800.0), sea_level().pressure_Pa), p.max_manifold_pressure_Pa);
-  EXPECT_LT(sea_level().pressure_Pa - 158.8034 * 2700.0, 0.0);
-  EXPECT_EQ(e.manifold_pressure_Pa(0.0, rad_s(2700.0), sea_level().pressure_Pa), p.min_manifold_pressure_Pa);
-  EXPECT_EQ(e.manifold_pressure_Pa(0.0, rad_s(550.0), sea_level().pressure_Pa), p.min_manifold_pressure_Pa);
+  // Closed throttle: the minimum (idle) MAP at sea level, whatever the speed, scaled with the
+  // ambient pressure aloft; part throttle linear in the lever between closed and full.
+  EXPECT_NEAR(e.manifold_pressure_Pa(0.0, rad_s(2700.0), sea_level().pressure_Pa), p.min_manifold_pressure_Pa, 1e-9);
+  EXPECT_NEAR(e.manifold_pressure_Pa(0.0, rad_s(550.0), sea_level().pressure_Pa), p.min_manifold_pressure_Pa, 1e-9);
+  const fdm::AtmosphereState aloft = fdm::Atmosphere().at_geometric(3000.0);
+  EXPECT_NEAR(e.manifold_pressure_Pa(0.0, rad_s(2300.0), aloft.pressure_Pa),
+              p.min_manifold_pressure_Pa * aloft.pressure_Pa / sea_level().pressure_Pa, 1e-9);
+  const double half = e.manifold_pressure_Pa(0.5, rad_s(2300.0), sea_level().pressure_Pa);
+  EXPECT_NEAR(half, spec_map_Pa(p, 0.5, 2300.0, sea_level().pressure_Pa), 1e-9);
+  // A cruise setting: about 20 inHg (67.7 kPa) at 2300 rpm lies well inside the lever's travel.
+  EXPECT_GT(half, 0.55 * sea_level().pressure_Pa);
+  EXPECT_LT(half, 0.75 * sea_level().pressure_Pa);
 }
 
 TEST(PistonEngine, RatedPowerAtSeaLevel) {

@@ -140,9 +140,10 @@
         </pitch_coefficient>
       </flaps>
       <ailerons>
-        <!-- estimate: 17.5 deg, mean of the published 172 aileron travel 20 up / 15 down (TCDS 3A12,
-             quoted from memory, not in refdata); our model has one symmetric travel. -->
-        <max_deflection unit="deg">17.5</max_deflection>
+        <!-- the published 172 aileron travel, 15 deg down (positive) / 20 deg up (TCDS 3A12, quoted from
+             memory, not in refdata) -->
+        <max_deflection unit="deg">15</max_deflection>
+        <max_negative_deflection unit="deg">20</max_negative_deflection>
         <!-- derived from ClDa = 0.229 /rad (aero_buildup_summary ROLL,ClDa, on S b, per left-aileron rad):
              the two halves change lift by +-dC_L q (S/2) delta at y = -+y_ac, rolling moment
              2 y_ac q (S/2) dC_L delta = q S b C_lda delta  =>  dC_L = C_lda b / y_ac
@@ -257,9 +258,10 @@
         </pitch_coefficient>
       </flaps>
       <ailerons>
-        <!-- estimate: 17.5 deg, mean of the published 172 aileron travel 20 up / 15 down (TCDS 3A12,
-             quoted from memory, not in refdata); our model has one symmetric travel. -->
-        <max_deflection unit="deg">17.5</max_deflection>
+        <!-- the published 172 aileron travel, 15 deg down (positive) / 20 deg up (TCDS 3A12, quoted from
+             memory, not in refdata) -->
+        <max_deflection unit="deg">15</max_deflection>
+        <max_negative_deflection unit="deg">20</max_negative_deflection>
         <!-- derived from ClDa = 0.229 /rad (aero_buildup_summary ROLL,ClDa, on S b, per left-aileron rad):
              the two halves change lift by +-dC_L q (S/2) delta at y = -+y_ac, rolling moment
              2 y_ac q (S/2) dC_L delta = q S b C_lda delta  =>  dC_L = C_lda b / y_ac
@@ -283,9 +285,10 @@
       <aerodynamic_centre unit="in">-190.6 0 8.5</aerodynamic_centre>
       <area unit="ft2">21.9</area>  <!-- csv metrics,htailarea 21.9 ft2 (stabilizer + elevator) -->
       <elevator>
-        <!-- estimate: 25 deg, between the published 172 elevator travel 28 up / 23 down (TCDS 3A12, from
-             memory, not in refdata); one symmetric travel in our model. -->
-        <max_deflection unit="deg">25</max_deflection>
+        <!-- the published 172 elevator travel, 23 deg down (positive, stick forward) / 28 deg up (TCDS 3A12,
+             from memory, not in refdata) -->
+        <max_deflection unit="deg">23</max_deflection>
+        <max_negative_deflection unit="deg">28</max_negative_deflection>
         <!-- derived to reproduce Cmde = -1.122 /rad (PITCH,Cmde, on S cbar) at the tail arm 15.7 ft:
              dC_Lh = 1.122 * 174 * 4.9 / (21.9 * 15.7) = 2.782 /rad. Its lift on S is then 0.350 /rad,
              JSBSim's CLDe is 0.43 /rad: the two JSBSim terms imply an arm of 12.8 ft, not 15.7 ft; the

@@ -61,12 +61,18 @@ struct AngleTables {
   Coefficients operator()(const AeroAngles& a) const;
 };
 
-/// A control surface moved by a normalized input: deflection = input * max_deflection [rad],
-/// and its effect on one coefficient, linear in the deflection.
+/// A control surface moved by a normalized input: deflection = input * max_deflection [rad] for a
+/// positive input and input * max_negative_deflection for a negative one (most surfaces travel
+/// further one way: the C172's elevator 28 deg up, 23 down), and its effect on one coefficient,
+/// linear in the deflection.
 struct ControlSurface {
   double max_deflection_rad = 0.0;
+  double max_negative_deflection_rad = 0.0;
   double effect_per_rad = 0.0;
-  double deflection_rad(double input) const { return input * max_deflection_rad; }
+  static ControlSurface symmetric(double max_deflection, double effect) { return {max_deflection, max_deflection, effect}; }
+  double deflection_rad(double input) const {
+    return input * (input >= 0.0 ? max_deflection_rad : max_negative_deflection_rad);
+  }
   double increment(double deflection) const { return effect_per_rad * deflection; }
 };
 

@@ -17,6 +17,17 @@
 
 namespace fdm {
 
+/// What components show on the panel, summed over the vehicle's components (engine speed of the
+/// first engine that reports one). Zero where a vehicle has no such component.
+struct ComponentReadings {
+  double engine_rpm = 0.0;
+  double engine_power_W = 0.0;        // net shaft power
+  double manifold_pressure_Pa = 0.0;
+  double fuel_flow_kg_s = 0.0;
+  double rotor_rpm = 0.0;
+  int engines_running = 0;
+};
+
 class ForceModel {
  public:
   virtual ~ForceModel() = default;
@@ -46,6 +57,9 @@ class ForceModel {
   /// Once per step, after RK4, at the new state: advances the discrete states (over `dt_s`).
   virtual void update(const FlightConditions& /*c*/, std::span<const double> /*continuous*/,
                       std::span<double> /*discrete*/, double /*dt_s*/) const {}
+  /// Adds what the component shows on the panel at this state (engine speed, power, ...).
+  virtual void read(const FlightConditions& /*c*/, std::span<const double> /*continuous*/,
+                    std::span<const double> /*discrete*/, ComponentReadings& /*readings*/) const {}
 };
 
 }  // namespace fdm

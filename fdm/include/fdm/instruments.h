@@ -23,9 +23,12 @@ struct InstrumentData {
   double turn_rate_rps = 0.0;           // rate of change of heading
   double slip_mps2 = 0.0;               // lateral specific force, body y (the ball moves opposite)
   double load_factor = 0.0;             // -specific force along body z, in g
-  double engine_rpm = 0.0;              // no engine yet: 0
-  double rotor_rpm = 0.0;               // no rotor yet: 0
-  double manifold_pressure_Pa = 0.0;    // no engine yet: 0
+  // From the components (zero where the vehicle has none), see ComponentReadings.
+  double engine_rpm = 0.0;
+  double rotor_rpm = 0.0;
+  double manifold_pressure_Pa = 0.0;
+  double engine_power_W = 0.0;
+  double fuel_flow_kg_s = 0.0;
   double fuel_kg = 0.0;                 // no tanks yet: 0
   std::uint32_t warnings = kWarningNone;
 };
@@ -33,7 +36,11 @@ struct InstrumentData {
 /// Calibrated airspeed from the impact pressure of a pitot tube: the subsonic isentropic
 /// relation, and Rayleigh's pitot formula above Mach 1 (NACA TR-1135 eqs. 48 and 100).
 double calibrated_airspeed_mps(double mach, double static_pressure_Pa);
+/// The inverse: the true airspeed at which the pitot tube reads a calibrated airspeed in this air.
+double true_airspeed_from_calibrated_mps(double cas_mps, const AtmosphereState& air);
 
 InstrumentData instrument_data(const Simulation& sim);
+/// The same with other inputs than those of the last step (a trimmed state before it is flown).
+InstrumentData instrument_data(const Simulation& sim, const Controls& controls);
 
 }  // namespace fdm

@@ -4,8 +4,12 @@
 // levers and the ambient air into manifold pressure, power, shaft torque and fuel flow.
 //
 // Where we differ from the spec, and why:
-//  - (2.214) alone goes negative at closed throttle (-158.8 Pa per rpm); MAP is clamped to the engine's
-//    [min, max] manifold pressure, as JSBSim's FGPiston does with its minmp/maxmp.
+//  - (2.214) as printed, MAP = p + (156.9411 throttle - 158.8034) RPM, drops 157 Pa per rpm for each
+//    unit of throttle: above 1000 rpm it reaches the closed-throttle pressure by 99 % throttle, so a
+//    cruise power setting cannot be held. We keep its full-throttle value (1.86 Pa per rpm below
+//    ambient, capped at the engine's maximum) and interpolate linearly with the lever to the engine's
+//    minimum manifold pressure at closed throttle (JSBSim's minmp), scaled with the ambient pressure.
+//    Linear in the lever at constant rpm; the throttle plate's non-linear flow area is not modelled.
 //  - (2.215) as printed, FAR = 0.1 (2 - m^2) rho0/rho, grows from 0.1 at full rich to 0.2 at cut-off:
 //    the lever works backwards and cut-off cannot stop the engine. We read it as
 //    FAR = 0.1 m (2 - m) rho0/rho = 0.1 (1 - (1 - m)^2) rho0/rho: 0.1 at full rich (as printed),

@@ -47,6 +47,8 @@ class PropulsionUnit final : public ForceModel {
   void update(const FlightConditions& c, std::span<const double> continuous, std::span<double> discrete,
               double dt_s) const override;
 
+  void read(const FlightConditions& c, std::span<const double> continuous, std::span<const double> discrete,
+            ComponentReadings& readings) const override;
   /// What the engine and the propeller do at this state (for instruments and tests).
   struct Output {
     PistonEngineOutput engine;

@@ -71,6 +71,8 @@ class Simulation {
   const std::vector<double>& discrete_states() const { return discrete_; }
   const Controls& controls() const { return controls_; }  // the inputs of the last step
   FlightConditions conditions() const { return flight_conditions(state_, env_, controls_); }
+  /// The same with other inputs (a trimmed state before its first step, say).
+  FlightConditions conditions(const Controls& controls) const { return flight_conditions(state_, env_, controls); }
   const Environment& environment() const { return env_; }
   const Vehicle& vehicle() const { return *vehicle_; }
 

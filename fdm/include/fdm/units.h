@@ -37,6 +37,10 @@ inline constexpr double slug_kg = 14.5939029372063648;  // lbf*s^2/ft = 4.448221
 inline constexpr double lbf_N = 4.4482216152605;        // exact
 inline constexpr double deg_rad = 0.017453292519943295769;
 inline constexpr double kt_mps = 1852.0 / 3600.0;       // exact
+inline constexpr double rpm_rad_s = 0.10471975511965977462;  // 2 pi / 60
+inline constexpr double fpm_mps = 0.00508;               // ft/min, exact
+inline constexpr double hp_W = 745.69987158227022;       // mechanical horsepower, 550 ft lbf/s
+inline constexpr double lb_kg = 0.45359237;              // exact
 }  // namespace units
 
 }  // namespace fdm

@@ -27,6 +27,11 @@ class Vehicle {
   const MassProperties& mass() const { return mass_; }
   const std::vector<MassElement>& mass_elements() const { return mass_elements_; }
   const Limits& limits() const { return limits_; }
+  /// The same vehicle with other mass elements (another loading); the components are shared.
+  Vehicle with_mass_elements(std::vector<MassElement> elements) const;
+  /// Loaded to a total mass: the difference as a point mass at the centre of mass, so that the
+  /// centre of mass and the inertia about it stay as they are (a test weight, the handbook's).
+  Vehicle with_total_mass(double mass_kg) const;
 
   /// Sum of all force models (gravity excluded) for a vehicle whose components keep no state. Pure.
   ForcesMoments forces(const FlightConditions& c) const;
@@ -37,6 +42,9 @@ class Vehicle {
   void update(const FlightConditions& c, const ComponentStates& continuous, std::span<double> discrete,
               double dt_s) const;
 
+  /// What the components show on the panel at this state.
+  ComponentReadings read(const FlightConditions& c, const ComponentStates& continuous,
+                         std::span<const double> discrete) const;
   /// Sizes of all the components' states, and their initial values.
   std::size_t continuous_state_count() const { return continuous_count_; }
   std::size_t discrete_state_count() const { return discrete_count_; }
@@ -54,7 +62,7 @@ class Vehicle {
   std::string name_;
   std::vector<MassElement> mass_elements_;
   MassProperties mass_;
-  std::vector<std::unique_ptr<ForceModel>> force_models_;
+  std::vector<std::shared_ptr<const ForceModel>> force_models_;  // immutable: shared by loadings
   Limits limits_;
   void initialize(ComponentStates& x, std::vector<double>& d, bool in_flight) const;
 

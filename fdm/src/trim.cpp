@@ -1,0 +1,279 @@
+#include "fdm/trim.h"
+
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "fdm/units.h"
+
+namespace fdm {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// The unknowns of every trim, in physical units; the components' continuous states follow them.
+enum Unknown { kAlpha, kBeta, kPitchAttitude, kRollAttitude, kPitch, kRoll, kYaw, kThrottle, kSpeed, kFixedUnknowns };
+
+struct UnknownInfo {
+  double lower, upper;  // bounds
+  double scale;         // typical size: the solver works in unknown / scale
+  const char* name;
+};
+constexpr std::array<UnknownInfo, kFixedUnknowns> kUnknowns{{
+    {-20 * kDeg, 30 * kDeg, 0.1, "alpha"},
+    {-30 * kDeg, 30 * kDeg, 0.1, "sideslip"},
+    {-85 * kDeg, 85 * kDeg, 0.1, "pitch attitude"},
+    {-80 * kDeg, 80 * kDeg, 0.1, "roll attitude"},
+    {-1.0, 1.0, 1.0, "elevator (pitch control)"},
+    {-1.0, 1.0, 1.0, "ailerons (roll control)"},
+    {-1.0, 1.0, 1.0, "rudder (yaw control)"},
+    {0.0, 1.0, 1.0, "throttle"},
+    {1.0, 400.0, 10.0, "airspeed"},
+}};
+constexpr double kComponentScale = 100.0;  // shaft speeds [rad/s]
+
+// Residuals are accelerations [m/s^2, rad/s^2] and the climb error [m/s]; a component's state
+// derivative (a shaft's angular acceleration, rad/s^2) counts 1/100 as much: 1 rad/s^2 of shaft
+// is 0.1 rpm/s.
+constexpr double kComponentResidualWeight = 0.1;
+constexpr double kTolerance = 1e-7;  // largest residual at convergence
+constexpr int kMaxIterations = 200;
+
+class TrimProblem {
+ public:
+  /// `component_guess`: the components' continuous states start at this fraction of their
+  /// in-flight values (a second start when the first ends in a local minimum).
+  TrimProblem(const Vehicle& v, const Environment& env, const TrimTarget& t, double component_guess)
+      : vehicle_(v), env_(env), target_(t), start_(v.component_start(true)) {
+    const int given = t.tas_mps.has_value() + t.climb_mps.has_value() + t.throttle.has_value();
+    if (given != 2) throw std::invalid_argument("trim: give exactly two of airspeed, climb and throttle");
+    physical_ = Eigen::VectorXd::Zero(kFixedUnknowns + start_.continuous.size());
+    physical_[kAlpha] = 0.05;
+    physical_[kPitchAttitude] = 0.05;
+    physical_[kRollAttitude] = std::atan(t.tas_mps.value_or(50.0) * t.turn_rate_rps / 9.81);
+    physical_[kThrottle] = t.throttle.value_or(0.6);
+    physical_[kSpeed] = t.tas_mps.value_or(t.tas_guess_mps);
+    physical_.tail(start_.continuous.size()) = component_guess * start_.continuous;
+    for (int i = 0; i < kFixedUnknowns; ++i)
+      if (!(i == kThrottle && t.throttle) && !(i == kSpeed && t.tas_mps)) active_.push_back(i);
+    for (int i = 0; i < start_.continuous.size(); ++i) active_.push_back(kFixedUnknowns + i);
+  }
+
+  int size() const { return static_cast<int>(active_.size()); }
+  Eigen::VectorXd guess() const { return scaled(physical_); }
+
+  /// The physical unknowns of a scaled solver vector (the given ones as the target says).
+  Eigen::VectorXd physical(const Eigen::VectorXd& x) const {
+    Eigen::VectorXd p = physical_;
+    for (int k = 0; k < size(); ++k) p[active_[k]] = x[k] * scale(active_[k]);
+    return p;
+  }
+
+  void clamp(Eigen::VectorXd& x) const {
+    for (int k = 0; k < size(); ++k) {
+      const int i = active_[k];
+      if (i < kFixedUnknowns) x[k] = std::clamp(x[k], kUnknowns[i].lower / scale(i), kUnknowns[i].upper / scale(i));
+    }
+  }
+
+  InitialConditions initial_conditions(const Eigen::VectorXd& p) const {
+    InitialConditions ic;
+    ic.position = target_.position;
+    ic.airspeed_mps = p[kSpeed];
+    ic.airspeed_angles = {p[kAlpha], p[kBeta]};
+    ic.attitude = {p[kRollAttitude], p[kPitchAttitude], target_.heading_rad};
+    ic.omega_body_rps = body_rates(ic.attitude);
+    ic.in_flight = true;
+    ic.component_states = ComponentStates(p.tail(start_.continuous.size()));
+    return ic;
+  }
+
+  Controls controls(const Eigen::VectorXd& p) const {
+    Controls c = target_.controls;
+    c.pitch = p[kPitch];
+    c.roll = p[kRoll];
+    c.yaw = p[kYaw];
+    c.throttle = p[kThrottle];
+    return c;
+  }
+
+  /// The equations' residuals at a scaled solver vector.
+  Eigen::VectorXd residual(const Eigen::VectorXd& x) const {
+    const Eigen::VectorXd p = physical(x);
+    const InitialConditions ic = initial_conditions(p);
+    RigidBodyState s = initial_state(ic, env_);
+    s.components = *ic.component_states;
+    const Controls c = controls(p);
+    const RigidBodyDerivative d = vehicle_derivative(vehicle_, env_, s, c, start_.discrete);
+
+    Eigen::VectorXd r(size());
+    r.head<3>() = d.vel_body_dot;
+    r.segment<3>(3) = d.omega_body_dot;
+    const FlightConditions fc = flight_conditions(s, env_, c);
+    ComponentStates unused_dot;
+    r[6] = vehicle_.forces(fc, s.components, start_.discrete, unused_dot).force_body_N.y() / vehicle_.mass().mass_kg;
+    int k = 7;
+    if (target_.climb_mps) r[k++] = -fc.vel_ned_mps.z() - *target_.climb_mps;
+    r.tail(d.components_dot.size()) = kComponentResidualWeight * d.components_dot;
+    return r;
+  }
+
+  std::string equation_name(int k) const {
+    static constexpr std::array<const char*, 7> kNames{"u_dot", "v_dot", "w_dot", "p_dot", "q_dot", "r_dot",
+                                                       "lateral specific force (ball)"};
+    if (k < 7) return kNames[static_cast<std::size_t>(k)];
+    if (target_.climb_mps && k == 7) return "rate of climb";
+    return "component state derivative " + std::to_string(k - size() + start_.continuous.size());
+  }
+
+  /// The unknowns that sit at one of their bounds.
+  std::string at_bounds(const Eigen::VectorXd& x) const {
+    std::string list;
+    const Eigen::VectorXd p = physical(x);
+    for (int i : active_) {
+      if (i >= kFixedUnknowns) continue;
+      const UnknownInfo& u = kUnknowns[i];
+      const double margin = 1e-6 * scale(i);
+      if (p[i] <= u.lower + margin || p[i] >= u.upper - margin) {
+        std::ostringstream o;
+        o << (list.empty() ? "" : ", ") << u.name << " at its " << (p[i] <= u.lower + margin ? "lower" : "upper")
+          << " limit";
+        list += o.str();
+      }
+    }
+    return list;
+  }
+
+ private:
+  static double scale(int i) { return i < kFixedUnknowns ? kUnknowns[i].scale : kComponentScale; }
+  Eigen::VectorXd scaled(const Eigen::VectorXd& p) const {
+    Eigen::VectorXd x(size());
+    for (int k = 0; k < size(); ++k) x[k] = p[active_[k]] / scale(active_[k]);
+    return x;
+  }
+
+  // Body rates of a steady turn: (2.27) inverted with phi_dot = theta_dot = 0, psi_dot = R, plus
+  // the Earth's rotation (the state's rates are relative to inertial space). The transport rate
+  // of the local frame over the curved Earth (V / R_earth, about 1e-5 rad/s) is neglected.
+  Eigen::Vector3d body_rates(const EulerAngles& e) const {
+    const double r = target_.turn_rate_rps;
+    const Eigen::Vector3d turn(-r * std::sin(e.pitch_rad), r * std::sin(e.roll_rad) * std::cos(e.pitch_rad),
+                               r * std::cos(e.roll_rad) * std::cos(e.pitch_rad));
+    const Eigen::Matrix3d T_ned_from_ecef =
+        Ellipsoid::dcm_ned_from_ecef(target_.position.latitude_rad, target_.position.longitude_rad);
+    return turn + dcm_body_from_reference(e) * T_ned_from_ecef * env_.earth.omega_ecef_rps();
+  }
+
+  const Vehicle& vehicle_;
+  const Environment& env_;
+  TrimTarget target_;
+  Vehicle::ComponentStart start_;
+  Eigen::VectorXd physical_;  // the guess, and the given values
+  std::vector<int> active_;   // the unknowns solved for, as indices into the physical vector
+};
+
+bool finite(const Eigen::VectorXd& v) { return v.allFinite(); }
+
+// Central differences: the coefficient tables are piecewise linear, and a one-sided difference
+// across a breakpoint would see only one side's slope.
+Eigen::MatrixXd jacobian(const TrimProblem& p, const Eigen::VectorXd& x) {
+  constexpr double h = 1e-6;
+  Eigen::MatrixXd J(p.size(), p.size());
+  for (int k = 0; k < p.size(); ++k) {
+    Eigen::VectorXd xp = x, xm = x;
+    xp[k] += h;
+    xm[k] -= h;
+    J.col(k) = (p.residual(xp) - p.residual(xm)) / (2.0 * h);
+  }
+  return J;
+}
+
+struct Solution {
+  Eigen::VectorXd x, r;
+  int iterations = 0;
+};
+
+// Levenberg-Marquardt with Marquardt's diagonal scaling and projection onto the bounds
+// (Nocedal & Wright, Numerical Optimization, sec. 10.3).
+Solution levenberg_marquardt(const TrimProblem& p) {
+  Solution s{p.guess(), {}, 0};
+  s.r = p.residual(s.x);
+  double lambda = 1e-3;
+  for (; s.iterations < kMaxIterations; ++s.iterations) {
+    if (finite(s.r) && s.r.cwiseAbs().maxCoeff() < kTolerance) break;
+    const Eigen::MatrixXd J = jacobian(p, s.x);
+    const Eigen::MatrixXd A = J.transpose() * J;
+    const Eigen::VectorXd g = J.transpose() * s.r;
+    const Eigen::VectorXd diag = A.diagonal().cwiseMax(1e-9);
+    bool improved = false;
+    while (lambda < 1e12) {
+      Eigen::MatrixXd M = A;
+      M.diagonal() += lambda * diag;
+      Eigen::VectorXd x_new = s.x - M.ldlt().solve(g);
+      p.clamp(x_new);
+      const Eigen::VectorXd r_new = p.residual(x_new);
+      if (finite(r_new) && r_new.squaredNorm() < s.r.squaredNorm()) {
+        s.x = x_new;
+        s.r = r_new;
+        lambda = std::max(lambda / 5.0, 1e-12);
+        improved = true;
+        break;
+      }
+      lambda *= 4.0;
+    }
+    if (!improved) break;  // no step reduces the residual: a minimum that is not a solution
+  }
+  return s;
+}
+
+}  // namespace
+
+TrimResult trim(const Vehicle& vehicle, const Environment& env, const TrimTarget& target) {
+  // The propeller's tables are not monotonic beyond J = 1.2 (windmilling): the shaft's torque
+  // balance can fold, and a start at cruise rpm may end at the fold. Then start again lower.
+  constexpr std::array<double, 3> kComponentGuesses{1.0, 0.5, 0.3};
+  std::optional<TrimProblem> problem;
+  Solution s;
+  for (double guess : kComponentGuesses) {
+    TrimProblem candidate(vehicle, env, target, guess);
+    Solution c = levenberg_marquardt(candidate);
+    const bool better = !problem || (finite(c.r) && (!finite(s.r) || c.r.squaredNorm() < s.r.squaredNorm()));
+    if (better) {
+      problem.emplace(std::move(candidate));
+      s = std::move(c);
+    }
+    if (finite(s.r) && s.r.cwiseAbs().maxCoeff() < kTolerance) break;
+  }
+  const Eigen::VectorXd p = problem->physical(s.x);
+
+  TrimResult result;
+  result.initial = problem->initial_conditions(p);
+  result.controls = problem->controls(p);
+  result.iterations = s.iterations;
+  result.tas_mps = p[kSpeed];
+  result.angles = {p[kAlpha], p[kBeta]};
+  result.attitude = result.initial.attitude;
+  result.climb_mps = -flight_conditions(initial_state(result.initial, env), env).vel_ned_mps.z();
+  result.max_residual = finite(s.r) ? s.r.cwiseAbs().maxCoeff() : INFINITY;
+  result.converged = result.max_residual < kTolerance;
+  if (!result.converged) {
+    Eigen::Index worst = 0;
+    if (finite(s.r)) s.r.cwiseAbs().maxCoeff(&worst);
+    std::ostringstream o;
+    o << "no steady flight found: " << problem->equation_name(static_cast<int>(worst)) << " stays at "
+      << (finite(s.r) ? s.r[worst] : NAN);
+    const std::string bounds = problem->at_bounds(s.x);
+    o << (bounds.empty() ? "" : " with " + bounds);
+    o << " (alpha " << p[kAlpha] / kDeg << " deg, airspeed " << p[kSpeed] << " m/s)";
+    result.failure = o.str();
+  }
+  return result;
+}
+
+}  // namespace fdm
