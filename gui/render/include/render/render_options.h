@@ -1,0 +1,32 @@
+#pragma once
+// The command line of flightsim-render:
+//   flightsim-render SCENARIO.xml [--at-time S] [--view cockpit|chase|orbit|tower] [--size WxH]
+//                    [--time-of-day HH:MM] [--day-of-year N] -o OUT.png
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "scene/camera_rig.h"
+
+namespace flightsim::render {
+
+struct RenderOptions {
+  std::filesystem::path scenario, output;
+  double at_time_s = 0.0;
+  scene::View view = scene::View::Chase;
+  int width = 1280, height = 720;
+  double time_of_day_h = 12.0;  // local civil time at the airfield
+  int day_of_year = 172;
+};
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Throws UsageError naming the argument, what was expected and what was found.
+RenderOptions parse_render_options(const std::vector<std::string>& args);
+const char* render_usage();
+
+}  // namespace flightsim::render

@@ -1,0 +1,40 @@
+// flightsim-render: runs a scenario headless to a time and renders that state to a PNG with
+// OSMesa (no display needed). `flightsim render ...` runs this program.
+#include <cstdio>
+#include <exception>
+
+#include <osgDB/WriteFile>
+
+#include "render/offscreen_renderer.h"
+#include "render/render_options.h"
+#include "render/scenario_state.h"
+#include "scene/scene.h"
+
+int main(int argc, char** argv) {
+  using namespace flightsim;
+  render::RenderOptions o;
+  try {
+    o = render::parse_render_options(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const render::UsageError& e) {
+    std::fprintf(stderr, "flightsim-render: %s\n%s", e.what(), render::render_usage());
+    return 2;
+  }
+  try {
+    scene::Scene world;
+    const fdm::rt::Snapshot s = render::run_scenario_to(o.scenario, o.at_time_s, world.shared_terrain());
+    render::OffscreenRenderer renderer(o.width, o.height);
+    scene::FrameRequest r;
+    r.view = o.view;
+    r.local_time_h = o.time_of_day_h;
+    r.day_of_year = o.day_of_year;
+    osg::ref_ptr<osg::Image> img = renderer.render(world, s, r);
+    if (!osgDB::writeImageFile(*img, o.output.string())) {
+      std::fprintf(stderr, "flightsim-render: %s: cannot write the image\n", o.output.c_str());
+      return 1;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "flightsim-render: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,75 @@
+#pragma once
+// The whole world for one frame: terrain, airfield, buildings, trees, sky and the aircraft,
+// lit by the sun of the date and time, seen from one of the views. Single-threaded: build it,
+// then call update() before each frame with the snapshot to show.
+#include <filesystem>
+#include <memory>
+
+#include <osg/Group>
+#include <osg/Uniform>
+
+#include "fdm/heightfield_terrain.h"
+#include "fdm/rt/snapshot.h"
+#include "scene/aircraft_model.h"
+#include "scene/camera_rig.h"
+#include "scene/local_frame.h"
+#include "scene/shader_library.h"
+#include "scene/sky_dome.h"
+
+namespace flightsim::scene {
+
+struct SceneOptions {
+  fdm::HeightfieldParameters terrain = fdm::default_heightfield();
+  std::filesystem::path shader_dir = FLIGHTSIM_SHADER_DIR;
+  bool trees = true;
+  bool buildings = true;
+};
+
+struct FrameRequest {
+  View view = View::Chase;
+  ViewParameters view_parameters;
+  int day_of_year = 172;        // 21 June
+  double local_time_h = 12.0;   // civil time at the airfield (UTC + its offset)
+  double visibility_m = 40000.0;
+  double aspect = 4.0 / 3.0;    // width / height of the viewport
+  bool show_aircraft = true;    // false: the camera geometry alone (tests)
+};
+
+/// What the renderer applies to its camera.
+struct FrameCamera {
+  osg::Matrixd view, projection;
+  unsigned cull_mask = ~0u;
+  CameraSetup setup;
+};
+
+class Scene {
+ public:
+  explicit Scene(const SceneOptions& options = {});
+
+  osg::Group* root() { return root_.get(); }
+  osg::Node* terrain_node() { return terrain_node_.get(); }
+  const fdm::HeightfieldTerrain& terrain() const { return *terrain_; }
+  std::shared_ptr<const fdm::HeightfieldTerrain> shared_terrain() const { return terrain_; }
+  const LocalFrame& frame() const { return frame_; }
+  ShaderLibrary& shaders() { return shaders_; }
+
+  /// Places the aircraft and the camera and sets the light for a snapshot.
+  FrameCamera update(const fdm::rt::Snapshot& s, const FrameRequest& r);
+
+ private:
+  void set_light(const osg::Vec3d& sun_enu, const osg::Matrixd& view, double visibility_m);
+  osg::ref_ptr<osg::Uniform> uniform(const char* name, const osg::Vec3& v);
+
+  std::shared_ptr<const fdm::HeightfieldTerrain> terrain_;
+  LocalFrame frame_;
+  ShaderLibrary shaders_;
+  osg::ref_ptr<osg::Group> root_;
+  osg::ref_ptr<osg::Node> terrain_node_;
+  SkyDome sky_;
+  AircraftModel aircraft_;
+  osg::Vec3d tower_eye_;
+  osg::ref_ptr<osg::Uniform> sun_world_, sun_eye_, up_eye_, sun_colour_, ambient_, zenith_, horizon_sun_,
+      horizon_away_, ground_haze_, fog_density_, night_;
+};
+
+}  // namespace flightsim::scene

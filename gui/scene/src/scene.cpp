@@ -1,0 +1,120 @@
+#include "scene/scene.h"
+
+#include <cmath>
+
+#include <osg/CullFace>
+
+#include "scene/airfield_model.h"
+#include "scene/airfield_objects.h"
+#include "scene/noise_texture.h"
+#include "scene/sun.h"
+#include "scene/terrain_mesh.h"
+
+namespace flightsim::scene {
+namespace {
+
+void use_program(osg::Node* n, osg::Program* p) {
+  n->getOrCreateStateSet()->setAttributeAndModes(p, osg::StateAttribute::ON);
+}
+
+}  // namespace
+
+osg::ref_ptr<osg::Uniform> Scene::uniform(const char* name, const osg::Vec3& v) {
+  osg::ref_ptr<osg::Uniform> u = new osg::Uniform(name, v);
+  root_->getOrCreateStateSet()->addUniform(u.get());
+  return u;
+}
+
+Scene::Scene(const SceneOptions& o)
+    : terrain_(std::make_shared<const fdm::HeightfieldTerrain>(o.terrain)),
+      frame_(o.terrain.airfield.reference),
+      shaders_(o.shader_dir),
+      root_(new osg::Group) {
+  osg::StateSet* ss = root_->getOrCreateStateSet();
+  ss->setTextureAttributeAndModes(0, make_noise_texture().get());
+  ss->addUniform(new osg::Uniform("u_noise", 0));
+  ss->addUniform(new osg::Uniform("u_emissive", 0.0f));
+  ss->addUniform(new osg::Uniform("u_noiseAmount", 0.0f));
+  ss->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+  sun_world_ = uniform("u_sunWorld", {0, 0, 1});
+  sun_eye_ = uniform("u_sunEye", {0, 0, 1});
+  up_eye_ = uniform("u_upEye", {0, 1, 0});
+  sun_colour_ = uniform("u_sunColour", {1, 1, 1});
+  ambient_ = uniform("u_ambient", {0.3f, 0.3f, 0.3f});
+  zenith_ = uniform("u_zenith", {0.2f, 0.4f, 0.8f});
+  horizon_sun_ = uniform("u_horizonSun", {0.8f, 0.8f, 0.9f});
+  horizon_away_ = uniform("u_horizonAway", {0.7f, 0.8f, 0.9f});
+  ground_haze_ = uniform("u_groundHaze", {0.4f, 0.4f, 0.4f});
+  fog_density_ = new osg::Uniform("u_fogDensity", 1e-4f);
+  night_ = new osg::Uniform("u_night", 0.0f);
+  ss->addUniform(fog_density_.get());
+  ss->addUniform(night_.get());
+
+  use_program(sky_.node(), shaders_.program("sky").get());
+  root_->addChild(sky_.node());
+
+  terrain_node_ = make_terrain_mesh(*terrain_, frame_);
+  use_program(terrain_node_.get(), shaders_.program("terrain").get());
+  terrain_node_->getOrCreateStateSet()->setAttributeAndModes(new osg::CullFace(osg::CullFace::BACK));
+  root_->addChild(terrain_node_.get());
+
+  osg::ref_ptr<osg::Group> objects = new osg::Group;
+  use_program(objects.get(), shaders_.program("object").get());
+  osg::ref_ptr<osg::Group> airfield = make_airfield(*terrain_, frame_);
+  airfield->getOrCreateStateSet()->addUniform(new osg::Uniform("u_noiseAmount", 1.0f));
+  objects->addChild(airfield.get());
+  if (o.buildings) {
+    osg::ref_ptr<osg::Group> buildings = make_buildings(*terrain_, frame_);
+    buildings->getOrCreateStateSet()->setAttributeAndModes(new osg::CullFace(osg::CullFace::BACK));
+    objects->addChild(buildings.get());
+  }
+  if (o.trees) {
+    osg::ref_ptr<osg::Group> trees = make_trees(*terrain_, frame_);
+    trees->getOrCreateStateSet()->setAttributeAndModes(new osg::CullFace(osg::CullFace::BACK));
+    objects->addChild(trees.get());
+  }
+  objects->addChild(aircraft_.node());
+  root_->addChild(objects.get());
+  tower_eye_ = tower_eye(*terrain_, frame_);
+}
+
+void Scene::set_light(const osg::Vec3d& sun_enu, const osg::Matrixd& view, double visibility_m) {
+  const SkyLight L = sky_light(sun_enu);
+  auto to_eye = [&](const osg::Vec3d& d) {
+    osg::Vec3 e = osg::Matrixd::transform3x3(d, view);
+    e.normalize();
+    return e;
+  };
+  sun_world_->set(osg::Vec3(sun_enu));
+  sun_eye_->set(to_eye(sun_enu));
+  up_eye_->set(to_eye(osg::Vec3d(0, 0, 1)));
+  sun_colour_->set(L.sun_colour);
+  ambient_->set(L.ambient);
+  zenith_->set(L.zenith);
+  horizon_sun_->set(L.horizon_sun);
+  horizon_away_->set(L.horizon_away);
+  ground_haze_->set(L.ground_haze);
+  night_->set(L.night);
+  // Koschmieder: the visibility is where the contrast has fallen to 2 %, exp(-3.912).
+  fog_density_->set(static_cast<float>(3.912 / visibility_m));
+}
+
+FrameCamera Scene::update(const fdm::rt::Snapshot& s, const FrameRequest& r) {
+  const Pose pose = frame_.pose(s);
+  aircraft_.update(pose, s.controls, s.instruments.engine_rpm);
+  ViewParameters vp = r.view_parameters;
+  vp.tower_eye = tower_eye_;
+  FrameCamera fc;
+  fc.setup = camera_for(r.view, pose, vp);
+  fc.view = fc.setup.view;
+  fc.projection = osg::Matrixd::perspective(fc.setup.vfov_deg, r.aspect, fc.setup.near_m, fc.setup.far_m);
+  fc.cull_mask = r.view == View::Cockpit ? ~0u : ~kMaskCockpitInterior;
+  if (!r.show_aircraft) fc.cull_mask &= ~(kMaskCockpitInterior | kMaskExterior);
+  sky_.follow(fc.setup.eye);
+  const fdm::Geodetic g = frame_.to_geodetic(pose.position);
+  const double utc_h = r.local_time_h - terrain_->parameters().airfield.utc_offset_h;
+  set_light(sun_direction_enu(g.latitude_rad, g.longitude_rad, r.day_of_year, utc_h), fc.view, r.visibility_m);
+  return fc;
+}
+
+}  // namespace flightsim::scene

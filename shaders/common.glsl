@@ -1,0 +1,51 @@
+// Shared by every program of the scene (prepended after each file's #version line).
+// Directions are unit vectors; "Eye" ones are in eye space, "World" ones in the local ENU frame.
+uniform vec3 u_sunWorld;
+uniform vec3 u_sunEye;
+uniform vec3 u_upEye;
+uniform vec3 u_sunColour;     // direct sunlight (0 at night)
+uniform vec3 u_ambient;       // skylight on a horizontal surface
+uniform vec3 u_zenith;
+uniform vec3 u_horizonSun;    // horizon under the sun
+uniform vec3 u_horizonAway;   // horizon opposite the sun
+uniform vec3 u_groundHaze;    // below the horizon, beyond the terrain
+uniform float u_fogDensity;   // extinction [1/m] = 3.912 / visibility
+uniform float u_night;        // 0 by day, 1 at night
+uniform sampler2D u_noise;    // r, g, b, a: 4, 16, 64, 128 cells across
+
+// The sky's colour in a direction: zenith to horizon, warmer towards the sun, a glow about it.
+vec3 skyColour(vec3 dir, vec3 sun, vec3 up, bool withSun) {
+    float e = dot(dir, up);
+    float mu = dot(dir, sun);
+    float towards = 0.5 + 0.5 * mu;
+    vec3 horizon = mix(u_horizonAway, u_horizonSun, towards * towards);
+    float t = pow(1.0 - clamp(e, 0.0, 1.0), 3.0);
+    vec3 c = mix(u_zenith, horizon, t);
+    float m = max(mu, 0.0);
+    c += u_sunColour * (0.10 * pow(m, 6.0) + 0.25 * pow(m, 48.0));
+    if (withSun) c += u_sunColour * (smoothstep(0.99985, 0.99995, mu) * 12.0 + 0.6 * pow(m, 900.0));
+    return mix(c, u_groundHaze, smoothstep(0.0, -0.06, e));
+}
+
+// Distance fog towards the horizon colour of the view direction (eye space).
+vec3 applyFog(vec3 colour, vec3 eyePos) {
+    float d = length(eyePos);
+    vec3 dir = eyePos / max(d, 1e-3);
+    vec3 level = normalize(dir - u_upEye * dot(dir, u_upEye) + u_upEye * 0.02);
+    vec3 fogColour = skyColour(level, u_sunEye, u_upEye, false);
+    float f = exp(-d * u_fogDensity);
+    return mix(fogColour, colour, f);
+}
+
+// Sun (Lambert) and sky (hemisphere) light on an albedo, eye space.
+vec3 lit(vec3 albedo, vec3 n) {
+    float ndl = max(dot(n, u_sunEye), 0.0);
+    float hemi = 0.5 + 0.5 * dot(n, u_upEye);
+    return albedo * (u_sunColour * ndl + u_ambient * (0.45 + 0.55 * hemi));
+}
+
+// Colours are kept in display space; a soft shoulder keeps highlights from clipping flat.
+vec3 toDisplay(vec3 c) {
+    vec3 over = max(c - 0.85, 0.0);
+    return clamp(c - over + over / (1.0 + over * 4.0), 0.0, 1.0);
+}

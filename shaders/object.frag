@@ -1,0 +1,25 @@
+#version 120
+varying vec3 v_eyePos;
+varying vec3 v_normal;
+varying vec4 v_colour;
+varying vec2 v_noiseUv;
+uniform float u_noiseAmount;  // 0: plain paint; 1: weathered paving
+uniform float u_emissive;     // 1: a light (navigation lights), brighter at night
+
+void main() {
+    vec3 albedo = v_colour.rgb;
+    if (u_noiseAmount > 0.0) {
+        vec4 n1 = texture2D(u_noise, v_noiseUv);
+        vec4 n2 = texture2D(u_noise, v_noiseUv * 9.0);
+        albedo *= 1.0 + u_noiseAmount * (0.22 * (n1.g - 0.5) + 0.18 * (n2.a - 0.5) + 0.12 * (n1.r - 0.5));
+    }
+    vec3 n = normalize(v_normal);
+    if (!gl_FrontFacing) n = -n;
+    vec3 c = lit(albedo, n);
+    // A little specular sheen for painted metal and glass.
+    vec3 v = normalize(-v_eyePos);
+    vec3 h = normalize(v + u_sunEye);
+    c += u_sunColour * 0.25 * pow(max(dot(n, h), 0.0), 40.0) * (1.0 - u_noiseAmount);
+    c = mix(c, albedo * (1.0 + 2.0 * u_night), u_emissive);
+    gl_FragColor = vec4(toDisplay(applyFog(c, v_eyePos)), v_colour.a);
+}

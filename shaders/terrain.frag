@@ -1,0 +1,75 @@
+#version 120
+varying vec3 v_eyePos;
+varying vec3 v_normal;
+varying vec4 v_cover;
+varying float v_airfield;
+varying vec2 v_world;
+
+float hash(vec2 p) { return fract(sin(dot(p, vec2(127.1, 311.7))) * 43758.5453); }
+
+// Fields: a patchwork of rectangles on a slightly rotated grid, with crop rows and hedges.
+vec3 fieldColour(vec2 w, vec4 mid, float dist) {
+    vec2 r = mat2(0.96, -0.28, 0.28, 0.96) * w + (mid.rg - 0.5) * 60.0;
+    vec2 size = vec2(240.0, 150.0);
+    vec2 cell = floor(r / size);
+    float id = hash(cell);
+    vec3 crop = id < 0.22 ? vec3(0.66, 0.58, 0.33)      // ripe wheat
+              : id < 0.40 ? vec3(0.42, 0.33, 0.22)      // ploughed
+              : id < 0.62 ? vec3(0.36, 0.50, 0.18)      // young crop
+              : id < 0.80 ? vec3(0.52, 0.54, 0.26)      // barley
+              : vec3(0.27, 0.40, 0.15);                  // pasture
+    vec2 f = fract(r / size) * size;
+    float edge = min(min(f.x, size.x - f.x), min(f.y, size.y - f.y));
+    // Crop rows along the field's long side, faded out before they alias.
+    float along = id > 0.5 ? r.x : r.y;
+    float rows = 0.5 + 0.5 * sin(along * 2.6);
+    float rowFade = 1.0 - smoothstep(60.0, 260.0, dist);
+    crop *= 1.0 - 0.16 * rows * rowFade;
+    return mix(vec3(0.20, 0.28, 0.12), crop, smoothstep(1.5, 5.0, edge));
+}
+
+void main() {
+    vec2 w = v_world;
+    float dist = length(v_eyePos);
+    vec4 macro = texture2D(u_noise, w / 9000.0);
+    vec4 mid = texture2D(u_noise, w / 700.0);
+    vec4 fine = texture2D(u_noise, w / 40.0);
+    vec4 close = texture2D(u_noise, w / 3.0);
+    float nearF = 1.0 - smoothstep(30.0, 300.0, dist);
+
+    // Meadow grass, varying over kilometres and metres.
+    vec3 grass = mix(vec3(0.30, 0.42, 0.17), vec3(0.42, 0.47, 0.22), macro.g);
+    grass *= 0.86 + 0.28 * mid.b + 0.2 * (fine.a - 0.5) + nearF * 0.25 * (close.a - 0.5);
+    // Mown airfield grass: lighter, with mowing stripes 6 m wide along x.
+    vec3 mown = vec3(0.36, 0.50, 0.20) * (0.95 + 0.08 * step(0.5, fract(w.y / 12.0)) + 0.15 * (fine.b - 0.5));
+    vec3 albedo = mix(grass, mown, smoothstep(0.3, 0.9, v_airfield));
+
+    float jitter = (mid.b - 0.5) * 0.7 + (fine.g - 0.5) * 0.35;
+    float wField = smoothstep(0.40, 0.60, v_cover.g + jitter);
+    float wForest = smoothstep(0.40, 0.60, v_cover.r + jitter);
+    float wRock = smoothstep(0.35, 0.65, v_cover.b + jitter);
+    float wWater = smoothstep(0.45, 0.55, v_cover.a + jitter * 0.3);
+
+    albedo = mix(albedo, fieldColour(w, mid, dist), wField);
+    // Forest: dark crowns with bright and shadowed clumps.
+    vec3 forest = vec3(0.10, 0.19, 0.08) * (0.55 + 0.9 * fine.a * fine.b + 0.25 * mid.g);
+    albedo = mix(albedo, forest, wForest);
+    vec3 rock = mix(vec3(0.42, 0.40, 0.37), vec3(0.58, 0.55, 0.50), fine.g) * (0.8 + 0.35 * mid.a);
+    albedo = mix(albedo, rock, wRock);
+
+    vec3 n = normalize(v_normal);
+    vec3 c = lit(albedo, n);
+    if (wWater > 0.0) {
+        // Water: dark body, sky reflected by Fresnel, a glint of the sun, small ripples.
+        vec3 v = normalize(-v_eyePos);
+        vec3 wn = normalize(u_upEye + 0.03 * (fine.r - 0.5) * vec3(1.0, 0.0, 0.0) + 0.03 * (fine.g - 0.5) * vec3(0.0, 0.0, 1.0));
+        float cosv = max(dot(v, wn), 0.0);
+        float fresnel = 0.02 + 0.98 * pow(1.0 - cosv, 5.0);
+        vec3 refl = reflect(-v, wn);
+        vec3 sky = skyColour(refl, u_sunEye, u_upEye, false);
+        vec3 water = mix(lit(vec3(0.05, 0.10, 0.12), wn), sky, fresnel);
+        water += u_sunColour * pow(max(dot(refl, u_sunEye), 0.0), 300.0) * 2.0;
+        c = mix(c, water, wWater);
+    }
+    gl_FragColor = vec4(toDisplay(applyFog(c, v_eyePos)), 1.0);
+}

@@ -1,0 +1,21 @@
+# Scene tests (label "scene"): the heightfield terrain (no GL), and small offscreen renders with
+# OSMesa: horizon geometry, the runway ahead, terrain drawn = terrain felt, shader errors, goldens.
+add_executable(heightfield_tests test_heightfield_terrain.cpp)
+target_link_libraries(heightfield_tests PRIVATE fdm GTest::gtest_main flightsim_options)
+gtest_discover_tests(heightfield_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "scene")
+
+# The render tests are not built under TSan: the scene is single-threaded, and OSMesa's
+# llvmpipe worker threads are not instrumented (TSan would only see the one thread that is ours,
+# at a cost of minutes per frame).
+if(NOT FLIGHTSIM_SANITIZE STREQUAL "thread")
+  file(GLOB SCENE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_render_*.cpp)
+  add_executable(scene_tests ${SCENE_TEST_SOURCES} render_fixture.cpp)
+  # OSMesa first in the link line (platform notes: libOSMesa before libGL/libOpenGL).
+  target_link_libraries(scene_tests PRIVATE PkgConfig::OSMESA flightsim_offscreen GTest::gtest_main flightsim_options)
+  target_compile_definitions(scene_tests PRIVATE
+    FLIGHTSIM_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+    FLIGHTSIM_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
+  # libOSMesa keeps a few hundred bytes of global state it never frees (platform notes).
+  gtest_discover_tests(scene_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "scene" TIMEOUT 300
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_osmesa.supp")
+endif()

@@ -1,0 +1,63 @@
+// A shader that does not compile is reported with its file and line, not drawn black in silence.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "render_fixture.h"
+
+namespace flightsim::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A copy of shaders/ in which line 4 of terrain.frag is not GLSL.
+fs::path broken_shader_dir() {
+  const fs::path dir = fs::temp_directory_path() / ("flightsim_broken_shaders_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  for (const auto& e : fs::directory_iterator(FLIGHTSIM_SHADER_DIR))
+    fs::copy_file(e.path(), dir / e.path().filename(), fs::copy_options::overwrite_existing);
+  std::ifstream in(dir / "terrain.frag");
+  std::ostringstream out;
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) out << (n == 4 ? "this is not glsl;" : line) << "\n";
+  in.close();
+  std::ofstream(dir / "terrain.frag") << out.str();
+  return dir;
+}
+
+TEST(RenderShaders, CompileErrorNamesTheFileAndLine) {
+  const fs::path dir = broken_shader_dir();
+  scene::SceneOptions o;
+  o.shader_dir = dir;
+  o.terrain.half_extent_m = 2000.0;  // a small world: only the shaders matter here
+  o.trees = false;
+  scene::Scene broken(o);
+  try {
+    renderer().draw(broken, on_threshold(broken), {});
+    ADD_FAILURE() << "no error for a broken shader";
+  } catch (const scene::ShaderError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find((dir / "terrain.frag").string() + ":4:"), std::string::npos) << what;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(RenderShaders, MissingShaderFileIsNamed) {
+  scene::SceneOptions o;
+  o.shader_dir = "/nonexistent/shaders";
+  try {
+    scene::Scene s(o);
+    ADD_FAILURE() << "no error for a missing shader folder";
+  } catch (const scene::ShaderError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/shaders/common.glsl"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RenderShaders, TheShippedShadersCompile) {
+  EXPECT_NO_THROW(renderer().draw(default_scene(), on_threshold(default_scene()), {}));
+}
+
+}  // namespace
+}  // namespace flightsim::test
