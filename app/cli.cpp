@@ -148,6 +148,7 @@ fdm::Simulation run_realtime(const fdm::Scenario& sc, std::shared_ptr<const fdm:
   cfg.log = [&out](std::string_view line) { out << line << "\n"; };
   file.write(fdm::sample(fdm::Simulation(vehicle, sc.environment(), sc.initial, sc.step_s)));  // t = 0
   fdm::rt::Runtime rt(fdm::Simulation(std::move(vehicle), sc.environment(), sc.initial, sc.step_s), cfg);
+  rt.set_inputs(sc.controls);  // the scenario's (a trimmed start's) cockpit settings
   rt.start();
   auto drain = [&] {
     while (auto p = rt.next_sample()) file.write(*p);

@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "fdm/instruments.h"
+#include "fdm/piston_engine.h"
+#include "fdm/trim.h"
 #include "fdm/vehicle_reader.h"
 #include "xml_document.h"
 
@@ -71,6 +74,49 @@ void read_initial_state(const XmlDocument& doc, const XmlElement& e, InitialCond
   ic.omega_body_rps = doc.vector3(doc.child(e, "body_rates"), Quantity::AngularRate);
 }
 
+// <trimmed_start>: where, and two of airspeed, climb and throttle (trim.h); the state and
+// controls are solved when the scenario is read, with the scenario's vehicle and air.
+TrimTarget read_trim_target(const XmlDocument& doc, const XmlElement& e, const Environment& env) {
+  doc.allow_only(e, {"latitude", "longitude", "altitude", "heading", "airspeed", "calibrated_airspeed", "climb_rate",
+                     "throttle", "turn_rate", "flaps", "mixture"});
+  TrimTarget t;
+  t.position.latitude_rad = doc.child_number(e, "latitude", Quantity::Angle);
+  t.position.longitude_rad = doc.child_number(e, "longitude", Quantity::Angle);
+  t.position.height_m = doc.child_number(e, "altitude", Quantity::Length);
+  t.heading_rad = doc.optional_child_number(e, "heading", Quantity::Angle).value_or(0.0);
+  const AtmosphereState air = env.atmosphere.at_geometric(t.position.height_m);
+  t.tas_mps = doc.optional_child_number(e, "airspeed", Quantity::Velocity);
+  if (const auto cas = doc.optional_child_number(e, "calibrated_airspeed", Quantity::Velocity)) {
+    if (t.tas_mps) doc.fail(e, "one of <airspeed> and <calibrated_airspeed>", "both");
+    t.tas_mps = true_airspeed_from_calibrated_mps(*cas, air);
+  }
+  t.climb_mps = doc.optional_child_number(e, "climb_rate", Quantity::Velocity);
+  t.throttle = doc.optional_child_number(e, "throttle", Quantity::Dimensionless);
+  if (t.tas_mps.has_value() + t.climb_mps.has_value() + t.throttle.has_value() != 2)
+    doc.fail(e, "exactly two of an airspeed, <climb_rate> and <throttle>", "another number of them");
+  if (t.throttle && !(*t.throttle >= 0.0 && *t.throttle <= 1.0))
+    doc.fail(doc.child(e, "throttle"), "a throttle from 0 to 1", format_number(*t.throttle));
+  t.turn_rate_rps = doc.optional_child_number(e, "turn_rate", Quantity::AngularRate).value_or(0.0);
+  t.controls.flaps = doc.optional_child_number(e, "flaps", Quantity::Dimensionless).value_or(0.0);
+  if (!(t.controls.flaps >= 0.0 && t.controls.flaps <= 1.0))
+    doc.fail(doc.child(e, "flaps"), "a flap setting from 0 (up) to 1 (full)", format_number(t.controls.flaps));
+  t.controls.mixture = doc.optional_child_number(e, "mixture", Quantity::Dimensionless)
+                           .value_or(PistonEngine::best_power_mixture(air.density_kg_m3));
+  if (!(t.controls.mixture >= 0.0 && t.controls.mixture <= 1.0))
+    doc.fail(doc.child(e, "mixture"), "a mixture from 0 (cut-off) to 1 (full rich)", format_number(t.controls.mixture));
+  return t;
+}
+
+void solve_trimmed_start(const XmlDocument& doc, const XmlElement& e, Scenario& s) {
+  const Environment env = s.environment();
+  const TrimTarget target = read_trim_target(doc, e, env);
+  const auto vehicle = load_vehicle(s.vehicle_file);
+  const TrimResult r = trim(*vehicle, env, target);
+  if (!r.converged) doc.fail(e, "a steady flight that " + vehicle->name() + " can fly", r.failure);
+  s.initial = r.initial;
+  s.controls = r.controls;
+}
+
 void read_run(const XmlDocument& doc, const XmlElement& e, Scenario& s) {
   doc.allow_only(e, {"duration", "step", "output_interval"});
   s.duration_s = doc.child_number(e, "duration", Quantity::Time);
@@ -89,7 +135,7 @@ void read_run(const XmlDocument& doc, const XmlElement& e, Scenario& s) {
 
 Scenario read_scenario(const XmlDocument& doc) {
   const XmlElement& root = doc.root("scenario");
-  doc.allow_only(root, {"description", "vehicle", "earth", "environment", "initial_state", "run"});
+  doc.allow_only(root, {"description", "vehicle", "earth", "environment", "initial_state", "trimmed_start", "run"});
   Scenario s;
   s.name = doc.attribute(root, "name");
   const std::filesystem::path vehicle = doc.attribute(doc.child(root, "vehicle"), "file");
@@ -104,8 +150,13 @@ Scenario read_scenario(const XmlDocument& doc) {
   s.earth = *kind;
 
   if (const XmlElement* env = doc.optional_child(root, "environment")) read_environment(doc, *env, s);
-  read_initial_state(doc, doc.child(root, "initial_state"), s.initial);
+  const XmlElement* given = doc.optional_child(root, "initial_state");
+  const XmlElement* trimmed = doc.optional_child(root, "trimmed_start");
+  if ((given != nullptr) == (trimmed != nullptr))
+    doc.fail(root, "exactly one of <initial_state> and <trimmed_start>", given ? "both" : "neither");
   read_run(doc, doc.child(root, "run"), s);
+  if (given) read_initial_state(doc, *given, s.initial);
+  if (trimmed) solve_trimmed_start(doc, *trimmed, s);
   return s;
 }
 
@@ -136,7 +187,7 @@ Simulation run_scenario(const Scenario& s, std::shared_ptr<const Vehicle> vehicl
   const std::uint64_t n = s.step_count(), every = s.steps_per_output();
   if (out) out(sample(sim));
   for (std::uint64_t i = 1; i <= n; ++i) {
-    sim.step();
+    sim.step(s.controls);
     if (out && i % every == 0) out(sample(sim));
   }
   return sim;

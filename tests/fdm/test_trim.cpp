@@ -6,8 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include "fdm/file_error.h"
 #include "fdm/instruments.h"
 #include "fdm/piston_engine.h"
+#include "fdm/scenario.h"
 #include "fdm/trim.h"
 #include "fdm/units.h"
 #include "fdm/vehicle_reader.h"
@@ -161,6 +163,55 @@ TEST(C172Handbook, MaximumLevelSpeed) {
   ASSERT_TRUE(r.converged) << r.failure;
   EXPECT_GE(r.tas_mps / kt_mps, 120.0);
   EXPECT_LE(r.tas_mps / kt_mps, 126.0);
+}
+
+}  // namespace
+
+namespace {
+
+// A scenario that starts trimmed flies on hands off: after two minutes at 100 KCAS the height is
+// within 5 m and the airspeed within 0.5 m/s of the start (a 1 % elevator error would give a
+// phugoid of tens of metres), and the heading within 0.5 deg (the spiral mode's slow drift).
+TEST(TrimmedStart, AScenarioStartsTrimmedAndFliesOnHandsOff) {
+  const fdm::Scenario sc = fdm::load_scenario(std::string(FLIGHTSIM_DATA_DIR) + "/scenarios/c172/cruise.xml");
+  ASSERT_TRUE(sc.initial.in_flight);
+  EXPECT_GT(sc.controls.throttle, 0.2);
+  EXPECT_LT(sc.controls.throttle, 1.0);
+  std::vector<fdm::TrajectoryPoint> points;
+  fdm::run_scenario(sc, c172(), [&](const fdm::TrajectoryPoint& p) { points.push_back(p); });
+  ASSERT_EQ(points.size(), 121u);
+  const fdm::TrajectoryPoint& first = points.front();
+  for (const auto& p : points) {
+    EXPECT_NEAR(p.altitude_m, first.altitude_m, 5.0) << "t = " << p.time_s;
+    EXPECT_NEAR(p.tas_mps, first.tas_mps, 0.5) << "t = " << p.time_s;
+    EXPECT_NEAR(p.heading_deg, first.heading_deg, 0.5) << "t = " << p.time_s;
+  }
+}
+
+std::string trimmed_scenario(const std::string& start) {
+  return "<scenario name=\"t\"><vehicle file=\"" + std::string(FLIGHTSIM_DATA_DIR) +
+         "/aircraft/c172/aircraft.xml\"/><earth model=\"wgs84_rotating\"/><trimmed_start>"
+         "<latitude>0</latitude><longitude>0</longitude><altitude unit=\"ft\">3000</altitude>" +
+         start + "</trimmed_start><run><duration>1</duration><step>0.01</step><output_interval>1</output_interval></run></scenario>";
+}
+
+TEST(TrimmedStart, BadStartsAreNamed) {
+  try {
+    fdm::parse_scenario(trimmed_scenario("<calibrated_airspeed unit=\"kt\">90</calibrated_airspeed>"), "one.xml");
+    FAIL() << "accepted a start with only an airspeed";
+  } catch (const fdm::FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("exactly two of an airspeed"), std::string::npos) << e.what();
+  }
+  try {
+    fdm::parse_scenario(trimmed_scenario("<calibrated_airspeed unit=\"kt\">30</calibrated_airspeed><climb_rate>0</climb_rate>"),
+                        "slow.xml");
+    FAIL() << "trimmed below the stall";
+  } catch (const fdm::FileError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("slow.xml"), std::string::npos) << what;
+    EXPECT_NE(what.find("trimmed_start"), std::string::npos) << what;
+    EXPECT_NE(what.find("no steady flight"), std::string::npos) << what;
+  }
 }
 
 }  // namespace

@@ -19,7 +19,8 @@ struct Scenario {
   EarthKind earth = EarthKind::Wgs84Rotating;
   double isa_offset_K = 0.0;
   std::vector<WindProfile::Layer> wind_layers;
-  InitialConditions initial;
+  InitialConditions initial;   // given, or solved from a <trimmed_start> when the file is read
+  Controls controls;           // the cockpit's settings for the run: the trim's, or the defaults
   double duration_s = 0.0;
   double step_s = 0.0;
   double output_interval_s = 0.0;
