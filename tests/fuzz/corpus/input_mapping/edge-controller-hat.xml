@@ -1,0 +1,1 @@
+<input version="1"><device guid="0300000000f000000300000000010000" kind="controller"><button name="touchpad" action="pause"/><axis name="righttrigger" action="throttle"/><hat index="0" direction="up" action="pause"/></device></input>
