@@ -5,6 +5,7 @@ varying vec4 v_colour;
 varying vec2 v_noiseUv;
 uniform float u_noiseAmount;  // 0: plain paint; 1: weathered paving
 uniform float u_emissive;     // 1: a light (navigation lights), brighter at night
+uniform float u_shininess;    // 0: matt (trees, buildings, paving); 1: painted metal and glass
 
 void main() {
     vec3 albedo = v_colour.rgb;
@@ -19,7 +20,7 @@ void main() {
     // A little specular sheen for painted metal and glass.
     vec3 v = normalize(-v_eyePos);
     vec3 h = normalize(v + u_sunEye);
-    c += u_sunColour * 0.25 * pow(max(dot(n, h), 0.0), 40.0) * (1.0 - u_noiseAmount);
+    c += u_sunColour * 0.3 * pow(max(dot(n, h), 0.0), 40.0) * u_shininess;
     c = mix(c, albedo * (1.0 + 2.0 * u_night), u_emissive);
     gl_FragColor = vec4(toDisplay(applyFog(c, v_eyePos)), v_colour.a);
 }

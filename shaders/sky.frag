@@ -7,11 +7,11 @@ void main() {
     vec3 d = normalize(v_dir);
     vec3 c = skyColour(d, u_sunWorld, vec3(0.0, 0.0, 1.0), true);
     // Stars at night: sparse cells on the sphere of directions, fading towards the horizon.
-    if (u_night > 0.01 && d.z > 0.0) {
+    if (u_night > 0.3 && d.z > 0.0) {
         vec3 cell = floor(d * 420.0);
         float h = starHash(cell);
         float star = step(0.9965, h) * (h - 0.9965) / 0.0035;
-        c += vec3(star * u_night * smoothstep(0.0, 0.25, d.z) * 0.9);
+        c += vec3(star * smoothstep(0.3, 1.0, u_night) * smoothstep(0.0, 0.25, d.z) * 0.9);
     }
     gl_FragColor = vec4(toDisplay(c), 1.0);
 }

@@ -38,10 +38,10 @@ void main() {
     float nearF = 1.0 - smoothstep(30.0, 300.0, dist);
 
     // Meadow grass, varying over kilometres and metres.
-    vec3 grass = mix(vec3(0.30, 0.42, 0.17), vec3(0.42, 0.47, 0.22), macro.g);
+    vec3 grass = mix(vec3(0.25, 0.34, 0.14), vec3(0.36, 0.40, 0.19), macro.g);
     grass *= 0.86 + 0.28 * mid.b + 0.2 * (fine.a - 0.5) + nearF * 0.25 * (close.a - 0.5);
     // Mown airfield grass: lighter, with mowing stripes 6 m wide along x.
-    vec3 mown = vec3(0.36, 0.50, 0.20) * (0.95 + 0.08 * step(0.5, fract(w.y / 12.0)) + 0.15 * (fine.b - 0.5));
+    vec3 mown = vec3(0.29, 0.40, 0.16) * (0.97 + 0.05 * step(0.5, fract(w.y / 12.0)) + 0.2 * (fine.b - 0.5) + nearF * 0.2 * (close.a - 0.5));
     vec3 albedo = mix(grass, mown, smoothstep(0.3, 0.9, v_airfield));
 
     float jitter = (mid.b - 0.5) * 0.7 + (fine.g - 0.5) * 0.35;
@@ -52,7 +52,9 @@ void main() {
 
     albedo = mix(albedo, fieldColour(w, mid, dist), wField);
     // Forest: dark crowns with bright and shadowed clumps.
-    vec3 forest = vec3(0.10, 0.19, 0.08) * (0.55 + 0.9 * fine.a * fine.b + 0.25 * mid.g);
+    vec4 crowns = texture2D(u_noise, w / 7.0);
+    float canopy = mix(0.5, crowns.a * crowns.b * 1.6, 1.0 - smoothstep(200.0, 1500.0, dist));
+    vec3 forest = vec3(0.08, 0.16, 0.06) * (0.55 + 0.8 * canopy + 0.3 * mid.g);
     albedo = mix(albedo, forest, wForest);
     vec3 rock = mix(vec3(0.42, 0.40, 0.37), vec3(0.58, 0.55, 0.50), fine.g) * (0.8 + 0.35 * mid.a);
     albedo = mix(albedo, rock, wRock);

@@ -15,7 +15,8 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 const osg::Vec4 kPaint(0.93f, 0.93f, 0.91f, 1), kGlass(0.10f, 0.14f, 0.18f, 1), kStripe(0.62f, 0.10f, 0.10f, 1);
-const osg::Vec4 kTyre(0.06f, 0.06f, 0.06f, 1), kMetal(0.55f, 0.56f, 0.58f, 1), kPanel(0.10f, 0.10f, 0.11f, 1);
+const osg::Vec4 kTyre(0.06f, 0.06f, 0.06f, 1), kMetal(0.55f, 0.56f, 0.58f, 1), kPanel(0.20f, 0.20f, 0.21f, 1);
+const osg::Vec4 kFrame(0.30f, 0.30f, 0.29f, 1);
 
 // Fuselage stations: x, half width, top and bottom (z down) [m].
 struct Station {
@@ -175,18 +176,19 @@ osg::ref_ptr<osg::Node> nav_lights() {
 // What the pilot sees of the inside: glareshield, panel with its instrument faces, pillars, headliner.
 osg::ref_ptr<osg::Node> cockpit_interior() {
   MeshBuilder b;
-  b.box(osg::Vec3(0.70f, -0.60f, -0.31f), osg::Vec3(0.80f, 0.60f, 0.25f), kPanel);
-  b.box(osg::Vec3(0.62f, -0.60f, -0.34f), osg::Vec3(0.86f, 0.60f, -0.30f), osg::Vec4(0.05f, 0.05f, 0.05f, 1));
+  // Glareshield top 0.28 m below and 0.6 m ahead of the eye: 25 deg down, as over a C172's panel.
+  b.box(osg::Vec3(0.70f, -0.60f, -0.20f), osg::Vec3(0.80f, 0.60f, 0.35f), kPanel);
+  b.box(osg::Vec3(0.60f, -0.60f, -0.23f), osg::Vec3(0.86f, 0.60f, -0.19f), osg::Vec4(0.07f, 0.07f, 0.07f, 1));
   const float col_y[] = {-0.52f, -0.38f, -0.24f};
-  for (float z : {-0.20f, -0.06f})
+  for (float z : {-0.10f, 0.04f})
     for (float y : col_y) {
       b.set_transform(osg::Matrixd::rotate(osg::Vec3d(0, 0, 1), osg::Vec3d(-1, 0, 0)) * osg::Matrixd::translate(0.70f, y, z));
       b.frustum(0.056f, 0.056f, 0.0f, 0.004f, 20, osg::Vec4(0.55f, 0.55f, 0.55f, 1));
       b.frustum(0.048f, 0.048f, 0.0f, 0.008f, 20, osg::Vec4(0.02f, 0.02f, 0.02f, 1));
     }
   b.set_transform(osg::Matrixd());
-  for (float side : {-1.0f, 1.0f}) rod(b, osg::Vec3(0.74f, side * 0.55f, -0.32f), osg::Vec3(0.34f, side * 0.56f, -0.90f), 0.03f, kPanel);
-  rod(b, osg::Vec3(0.34f, -0.57f, -0.90f), osg::Vec3(0.34f, 0.57f, -0.90f), 0.035f, kPanel);
+  for (float side : {-1.0f, 1.0f}) rod(b, osg::Vec3(0.74f, side * 0.55f, -0.22f), osg::Vec3(0.34f, side * 0.56f, -0.90f), 0.016f, kFrame);
+  rod(b, osg::Vec3(0.34f, -0.57f, -0.90f), osg::Vec3(0.34f, 0.57f, -0.90f), 0.02f, kFrame);
   b.quad(osg::Vec3(0.34f, -0.56f, -0.87f), osg::Vec3(-0.9f, -0.56f, -0.87f), osg::Vec3(-0.9f, 0.56f, -0.87f),
          osg::Vec3(0.34f, 0.56f, -0.87f), osg::Vec4(0.45f, 0.43f, 0.40f, 1));
   osg::ref_ptr<osg::Geode> g = geode(b);

@@ -130,14 +130,19 @@ osg::ref_ptr<osg::Group> make_trees(const fdm::HeightfieldTerrain& t, const Loca
     for (int i = 0; i < n; ++i) {
       const Eigen::Vector2d en0 = t.node_en(i, j);
       if (t.node_cover(i, j) != fdm::LandCover::Forest || en0.norm() > radius_m) continue;
-      for (int k = 0; k < 5; ++k) {
+      // Trees along the forest's edges (the inside is the terrain shader's canopy).
+      const bool edge = i > 0 && j > 0 && i + 1 < n && j + 1 < n &&
+                        (t.node_cover(i - 1, j) != fdm::LandCover::Forest || t.node_cover(i + 1, j) != fdm::LandCover::Forest ||
+                         t.node_cover(i, j - 1) != fdm::LandCover::Forest || t.node_cover(i, j + 1) != fdm::LandCover::Forest);
+      for (int k = 0; k < (edge ? 14 : 2); ++k) {
         const Eigen::Vector2d en = en0 + t.parameters().cell_m * Eigen::Vector2d(hash01(i * 7 + k, j) - 0.5, hash01(i, j * 7 + k) - 0.5);
         const float h = 9.0f + 9.0f * static_cast<float>(hash01(i + k, j - k));
         const float shade = 0.75f + 0.35f * static_cast<float>(hash01(j + 3 * k, i));
         const bool conifer = hash01(i - k, j + 11) < 0.6;
         MeshBuilder& b = patches[{static_cast<int>(std::floor(en.x() / 1000.0)), static_cast<int>(std::floor(en.y() / 1000.0))}];
         b.set_transform(osg::Matrixd::translate(ground_point(t, frame, en.x(), en.y(), -0.3)));
-        const osg::Vec4 leaf = conifer ? osg::Vec4(0.09f, 0.19f, 0.09f, 1) * shade : osg::Vec4(0.16f, 0.27f, 0.10f, 1) * shade;
+        osg::Vec4 leaf = conifer ? osg::Vec4(0.06f, 0.17f, 0.05f, 1) : osg::Vec4(0.13f, 0.27f, 0.06f, 1);
+        leaf = osg::Vec4(osg::Vec3(leaf.x(), leaf.y(), leaf.z()) * shade, 1.0f);
         b.frustum(0.25f, 0.2f, 0.0f, 0.3f * h, 4, osg::Vec4(0.25f, 0.18f, 0.12f, 1));
         if (conifer) {
           b.frustum(0.23f * h, 0.0f, 0.2f * h, h, 6, leaf);

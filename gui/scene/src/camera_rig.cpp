@@ -79,9 +79,9 @@ CameraSetup camera_for(View v, const Pose& pose, const ViewParameters& p) {
       return look_at(target + vec(d) * p.orbit_distance_m, target, 45.0, 1.0);
     }
     case View::Tower: {
-      // Zoom so that a 30 m span fills about a third of the height, within 4 .. 50 deg.
+      // Zoom so that 40 m around the aircraft fill the height, within 2 .. 50 deg.
       const double dist = (target - p.tower_eye).length();
-      const double fov = std::clamp(2.0 * std::atan(45.0 / std::max(dist, 1.0)) / kDeg, 4.0, 50.0);
+      const double fov = std::clamp(2.0 * std::atan(20.0 / std::max(dist, 1.0)) / kDeg, 2.0, 50.0);
       return look_at(p.tower_eye, target, fov, 2.0);
     }
   }

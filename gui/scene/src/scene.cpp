@@ -35,6 +35,7 @@ Scene::Scene(const SceneOptions& o)
   ss->addUniform(new osg::Uniform("u_noise", 0));
   ss->addUniform(new osg::Uniform("u_emissive", 0.0f));
   ss->addUniform(new osg::Uniform("u_noiseAmount", 0.0f));
+  ss->addUniform(new osg::Uniform("u_shininess", 0.0f));
   ss->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
   sun_world_ = uniform("u_sunWorld", {0, 0, 1});
   sun_eye_ = uniform("u_sunEye", {0, 0, 1});
@@ -73,6 +74,7 @@ Scene::Scene(const SceneOptions& o)
     trees->getOrCreateStateSet()->setAttributeAndModes(new osg::CullFace(osg::CullFace::BACK));
     objects->addChild(trees.get());
   }
+  aircraft_.node()->getOrCreateStateSet()->addUniform(new osg::Uniform("u_shininess", 1.0f));
   objects->addChild(aircraft_.node());
   root_->addChild(objects.get());
   tower_eye_ = tower_eye(*terrain_, frame_);

@@ -43,7 +43,7 @@ SkyLight sky_light(const osg::Vec3d& sun_enu) {
   L.horizon_sun = mix(mix(night_sky * 1.5f, osg::Vec3(0.95f, 0.50f, 0.28f), twilight), osg::Vec3(0.78f, 0.85f, 0.94f), day);
   L.horizon_away = mix(mix(night_sky * 1.5f, osg::Vec3(0.32f, 0.30f, 0.45f), twilight), osg::Vec3(0.66f, 0.76f, 0.90f), day);
   L.ambient = mix(mix(osg::Vec3(0.025f, 0.03f, 0.05f), osg::Vec3(0.22f, 0.19f, 0.25f), twilight),
-                  osg::Vec3(0.38f, 0.42f, 0.50f), day);
+                  osg::Vec3(0.40f, 0.43f, 0.47f), day);
   L.ground_haze = mix(L.horizon_away, osg::Vec3(0.33f, 0.36f, 0.33f), 0.7f) * (0.3f + 0.7f * twilight);
   L.night = 1.0f - smooth(-0.12f, 0.02f, e);
   return L;
