@@ -65,7 +65,7 @@ InstrumentData instrument_data(const Simulation& sim, const Controls& controls) 
   ComponentStates unused_dot;
   const Eigen::Vector3d specific =
       sim.vehicle().forces(c, sim.state().components, sim.discrete_states(), unused_dot).force_body_N /
-      sim.vehicle().mass().mass_kg;
+      sim.mass().mass_kg;
   d.slip_mps2 = specific.y();
   d.load_factor = -specific.z() / kG0;
   const ComponentReadings r = sim.vehicle().read(c, sim.state().components, sim.discrete_states());
@@ -74,6 +74,7 @@ InstrumentData instrument_data(const Simulation& sim, const Controls& controls) 
   d.manifold_pressure_Pa = r.manifold_pressure_Pa;
   d.engine_power_W = r.engine_power_W;
   d.fuel_flow_kg_s = r.fuel_flow_kg_s;
+  d.fuel_kg = sim.fuel_total_kg();
   return d;
 }
 

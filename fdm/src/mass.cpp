@@ -35,13 +35,31 @@ Eigen::Matrix<double, 6, 6> generalized_mass_matrix(double m, const Eigen::Vecto
   return M;
 }
 
+void MassSums::add(const MassElement& e) {
+  mass_kg += e.mass_kg;
+  first_moment_kgm += e.mass_kg * e.cm_body_m;
+  inertia_kgm2 += inertia_about_origin(e);
+}
+
+void MassSums::add_point_mass(double m, const Eigen::Vector3d& r) {
+  mass_kg += m;
+  first_moment_kgm += m * r;
+  const Eigen::Matrix3d rr = skew(r) * skew(r);  // (2.210) with I0 = 0, see inertia_about_origin
+  inertia_kgm2 -= m * rr;
+}
+
 MassProperties MassProperties::from_elements(const std::vector<MassElement>& elements) {
+  MassSums sums;
+  for (const auto& e : elements) sums.add(e);
+  return sums.properties();
+}
+
+MassProperties MassProperties::from_sums(double mass_kg, const Eigen::Vector3d& first_moment_kgm,
+                                         const Eigen::Matrix3d& inertia_kgm2) {
   MassProperties p;
-  for (const auto& e : elements) {
-    p.mass_kg += e.mass_kg;
-    p.first_moment_kgm += e.mass_kg * e.cm_body_m;
-    p.inertia_kgm2 += inertia_about_origin(e);
-  }
+  p.mass_kg = mass_kg;
+  p.first_moment_kgm = first_moment_kgm;
+  p.inertia_kgm2 = inertia_kgm2;
   if (!(p.mass_kg > 0.0)) throw std::invalid_argument("the total mass must be positive");
   // M is positive definite exactly when the inertia about the centre of mass, I_b + [S]x^2 / m
   // (Steiner's theorem backwards), is. That is computed by cancellation from numbers of the size

@@ -1,5 +1,6 @@
 #include "fdm/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -50,35 +51,85 @@ void Simulation::reposition(const InitialConditions& ic) {
     throw std::invalid_argument("simulation: the initial conditions have " + std::to_string(state_.components.size()) +
                                 " component states, the vehicle " + std::to_string(start.continuous.size()));
   discrete_ = std::move(start.discrete);
+  load_fuel();
 }
 
 void Simulation::change_vehicle(std::shared_ptr<const Vehicle> vehicle) {
   if (!vehicle) throw std::invalid_argument("simulation: no vehicle");
   vehicle_ = std::move(vehicle);
-  // The new vehicle's components start from their own initial states; the rigid body goes on.
+  // The new vehicle's components start from their own initial states, its tanks with their
+  // initial loading; the rigid body goes on.
   state_.components = vehicle_->initial_continuous_states();
   discrete_ = vehicle_->initial_discrete_states();
+  load_fuel();
 }
 
 RigidBodyDerivative vehicle_derivative(const Vehicle& vehicle, const Environment& env, const RigidBodyState& s,
                                        const Controls& controls, std::span<const double> discrete) {
+  return vehicle_derivative(vehicle, vehicle.mass(), env, s, controls, discrete);
+}
+
+RigidBodyDerivative vehicle_derivative(const Vehicle& vehicle, const MassProperties& mass, const Environment& env,
+                                       const RigidBodyState& s, const Controls& controls,
+                                       std::span<const double> discrete) {
   const FlightConditions c = flight_conditions(s, env, controls);
   if (vehicle.continuous_state_count() == 0 && vehicle.discrete_state_count() == 0)  // no component state
-    return rigid_body_derivative(s, c.T_ecef_from_body, vehicle.mass(), vehicle.forces(c), env.earth);
+    return rigid_body_derivative(s, c.T_ecef_from_body, mass, vehicle.forces(c), env.earth);
   ComponentStates components_dot;
   const ForcesMoments f = vehicle.forces(c, s.components, discrete, components_dot);
-  RigidBodyDerivative d = rigid_body_derivative(s, c.T_ecef_from_body, vehicle.mass(), f, env.earth);
+  RigidBodyDerivative d = rigid_body_derivative(s, c.T_ecef_from_body, mass, f, env.earth);
   d.components_dot = components_dot;
   return d;
 }
 
 RigidBodyDerivative Simulation::derivative(const RigidBodyState& s, const Controls& controls) const {
-  return vehicle_derivative(*vehicle_, env_, s, controls, discrete_);
+  return vehicle_derivative(*vehicle_, mass_, env_, s, controls, discrete_);
 }
 
-void Simulation::step(const Controls& controls) {
+void Simulation::load_fuel() {
+  fuel_kg_.clear();
+  for (const auto& t : vehicle_->fuel_tanks()) fuel_kg_.push_back(t.initial_kg);
+  mass_ = vehicle_->mass();
+}
+
+double Simulation::fuel_total_kg() const {
+  double total = 0.0;
+  for (double f : fuel_kg_) total += f;
+  return total;
+}
+
+Controls Simulation::fed(const Controls& c) const {
+  if (fuel_kg_.empty() || fuel_total_kg() > 0.0) return c;
+  Controls starved = c;
+  starved.mixture = 0.0;  // dry tanks: nothing reaches the cylinders, as at mixture cut-off
+  return starved;
+}
+
+void Simulation::burn_fuel(double dt_s) {
+  if (fuel_kg_.empty() || fuel_frozen_) return;
+  double burn_kg = vehicle_->read(conditions(), state_.components, discrete_).fuel_flow_kg_s * dt_s;
+  if (!(burn_kg > 0.0)) return;
+  // Equal shares from the tanks that still hold fuel (the selector on BOTH); what an emptied
+  // tank cannot give comes from the others on the next pass.
+  for (int pass = 0; pass < static_cast<int>(fuel_kg_.size()) && burn_kg > 0.0; ++pass) {
+    int feeding = 0;
+    for (double f : fuel_kg_) feeding += f > 0.0 ? 1 : 0;
+    if (feeding == 0) break;
+    const double share = burn_kg / feeding;
+    for (double& f : fuel_kg_) {
+      if (!(f > 0.0)) continue;
+      const double taken = std::min(f, share);
+      f -= taken;
+      burn_kg -= taken;
+    }
+  }
+  mass_ = vehicle_->mass_with_fuel(fuel_kg_);
+}
+
+void Simulation::step(const Controls& pilot) {
   const double h = step_s_;
-  controls_ = controls;
+  controls_ = pilot;
+  const Controls controls = fed(pilot);
   const RigidBodyDerivative k1 = derivative(state_, controls);                      // (2.33)
   const RigidBodyDerivative k2 = derivative(advance(state_, k1, 0.5 * h), controls);  // (2.34)
   const RigidBodyDerivative k3 = derivative(advance(state_, k2, 0.5 * h), controls);  // (2.35)
@@ -87,7 +138,8 @@ void Simulation::step(const Controls& controls) {
   state_.att_ecef.normalize();  // keep the quaternion a rotation; the error is O(h^5) per step
   ++step_count_;
   // Stateful subsystems advance once per step, outside the derivative (and never inside RK4).
-  if (!discrete_.empty()) vehicle_->update(conditions(), state_.components, discrete_, h);
+  if (!discrete_.empty()) vehicle_->update(conditions(controls), state_.components, discrete_, h);
+  burn_fuel(h);
 }
 
 }  // namespace fdm

@@ -5,11 +5,21 @@
 
 namespace fdm {
 
+namespace {
+std::vector<double> initial_contents(const std::vector<FuelTank>& tanks) {
+  std::vector<double> kg;
+  for (const auto& t : tanks) kg.push_back(t.initial_kg);
+  return kg;
+}
+}  // namespace
+
 Vehicle::Vehicle(std::string name, std::vector<MassElement> mass_elements,
-                 std::vector<std::unique_ptr<ForceModel>> force_models, Limits limits)
+                 std::vector<std::unique_ptr<ForceModel>> force_models, Limits limits, std::vector<FuelTank> tanks)
     : name_(std::move(name)),
       mass_elements_(std::move(mass_elements)),
-      mass_(MassProperties::from_elements(mass_elements_)),
+      tanks_(std::move(tanks)),
+      dry_(sums_of(mass_elements_)),
+      mass_(mass_with_fuel(initial_contents(tanks_))),
       force_models_(std::make_move_iterator(force_models.begin()), std::make_move_iterator(force_models.end())),
       limits_(limits) {
   for (const auto& m : force_models_) {
@@ -22,10 +32,23 @@ Vehicle::Vehicle(std::string name, std::vector<MassElement> mass_elements,
                                 " continuous states");
 }
 
+MassProperties Vehicle::mass_with_fuel(std::span<const double> fuel_kg) const {
+  MassSums sums = dry_;
+  for (std::size_t i = 0; i < tanks_.size() && i < fuel_kg.size(); ++i) sums.add_point_mass(fuel_kg[i], tanks_[i].cm_body_m);
+  return sums.properties();
+}
+
+MassSums Vehicle::sums_of(const std::vector<MassElement>& elements) {
+  MassSums sums;
+  for (const auto& e : elements) sums.add(e);
+  return sums;
+}
+
 Vehicle Vehicle::with_mass_elements(std::vector<MassElement> elements) const {
   Vehicle v = *this;
   v.mass_elements_ = std::move(elements);
-  v.mass_ = MassProperties::from_elements(v.mass_elements_);
+  v.dry_ = sums_of(v.mass_elements_);
+  v.mass_ = v.mass_with_fuel(initial_contents(v.tanks_));
   return v;
 }
 

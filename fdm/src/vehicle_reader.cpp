@@ -55,6 +55,24 @@ MassElement read_mass_element(const XmlDocument& doc, const XmlElement& e) {
   return m;
 }
 
+// <fuel_tank name="...">: a variable point mass, 0 <= contents <= capacity.
+FuelTank read_fuel_tank(const XmlDocument& doc, const XmlElement& e) {
+  doc.allow_only(e, {"cm", "capacity", "contents"});
+  FuelTank t;
+  t.name = doc.attribute(e, "name");
+  t.cm_body_m = doc.vector3(doc.child(e, "cm"), Quantity::Length);
+  t.capacity_kg = doc.child_number(e, "capacity", Quantity::Mass);
+  if (!(t.capacity_kg > 0.0 && t.capacity_kg < 1e9))
+    doc.fail(doc.child(e, "capacity"), "a positive capacity below 1e9 kg", format_number(t.capacity_kg) + " kg");
+  t.initial_kg = doc.child_number(e, "contents", Quantity::Mass);
+  if (!(t.initial_kg >= 0.0 && t.initial_kg <= t.capacity_kg))
+    doc.fail(doc.child(e, "contents"), "contents from 0 to the capacity (" + format_number(t.capacity_kg) + " kg)",
+             format_number(t.initial_kg) + " kg");
+  if (!(t.capacity_kg * t.cm_body_m.squaredNorm() < 1e300))
+    doc.fail(e, "a tank whose first moment and inertia about the body origin are finite", "values that overflow");
+  return t;
+}
+
 std::unique_ptr<ForceModel> read_constant_coefficient_body(const XmlDocument& doc, const XmlElement& e) {
   doc.allow_only(e, {"reference_area", "span", "chord", "drag_coefficient", "roll_damping", "pitch_damping",
                      "yaw_damping", "min_airspeed", "reference_point"});
@@ -101,10 +119,12 @@ std::shared_ptr<const Vehicle> read_vehicle(const XmlDocument& doc) {
   const std::string name = doc.attribute(root, "name");
 
   const XmlElement& mp = doc.child(root, "mass_properties");
-  doc.allow_only(mp, {"element"});
+  doc.allow_only(mp, {"element", "fuel_tank"});
   std::vector<MassElement> elements;
   for (const XmlElement* e : doc.children(mp, "element")) elements.push_back(read_mass_element(doc, *e));
   if (elements.empty()) doc.fail(mp, "at least one <element>", "none");
+  std::vector<FuelTank> tanks;
+  for (const XmlElement* e : doc.children(mp, "fuel_tank")) tanks.push_back(read_fuel_tank(doc, *e));
 
   std::vector<std::unique_ptr<ForceModel>> models;
   if (const XmlElement* aero = doc.optional_child(root, "aerodynamics")) {
@@ -125,7 +145,7 @@ std::shared_ptr<const Vehicle> read_vehicle(const XmlDocument& doc) {
   const Limits l = limits ? read_limits(doc, *limits) : Limits{};
   std::shared_ptr<const Vehicle> vehicle;
   try {
-    vehicle = std::make_shared<const Vehicle>(name, std::move(elements), std::move(models), l);
+    vehicle = std::make_shared<const Vehicle>(name, std::move(elements), std::move(models), l, std::move(tanks));
   } catch (const std::invalid_argument& err) {
     doc.fail(mp, "a physical mass distribution", err.what());
   }

@@ -24,16 +24,19 @@
       <mass unit="lb">180</mass>
       <cm unit="in">5 -14 12.5</cm>
     </element>
-    <!-- csv propulsion,tank0/tank1: at (56, -+112, 59.4) in -> (-15, -+112, -22.9); contents 100 LBS each
-         (capacity 185 LBS): the JSBSim default load, as point masses (fuel burn not modelled). -->
-    <element name="fuel left tank">
-      <mass unit="lb">100</mass>
+    <!-- csv propulsion,tank0/tank1: at (56, -+112, 59.4) in -> (-15, -+112, -22.9); capacity 185 LBS each,
+         contents 100 LBS each (the JSBSim default load). Variable masses: the fuel burns and the
+         centre of mass and inertia follow. -->
+    <fuel_tank name="left">
       <cm unit="in">-15 -112 -22.9</cm>
-    </element>
-    <element name="fuel right tank">
-      <mass unit="lb">100</mass>
+      <capacity unit="lb">185</capacity>
+      <contents unit="lb">100</contents>
+    </fuel_tank>
+    <fuel_tank name="right">
       <cm unit="in">-15 112 -22.9</cm>
-    </element>
+      <capacity unit="lb">185</capacity>
+      <contents unit="lb">100</contents>
+    </fuel_tank>
   </mass_properties>
   <aerodynamics>
     <half_wing side="left">

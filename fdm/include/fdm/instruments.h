@@ -29,7 +29,7 @@ struct InstrumentData {
   double manifold_pressure_Pa = 0.0;
   double engine_power_W = 0.0;
   double fuel_flow_kg_s = 0.0;
-  double fuel_kg = 0.0;                 // no tanks yet: 0
+  double fuel_kg = 0.0;                 // in all tanks
   std::uint32_t warnings = kWarningNone;
 };
 

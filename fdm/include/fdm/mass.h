@@ -37,6 +37,20 @@ struct MassProperties {
   /// each derivative evaluation only multiplies (2.25). Throws std::invalid_argument if the total
   /// mass is not positive or the inertia is not positive definite.
   static MassProperties from_elements(const std::vector<MassElement>& elements);
+  /// The same from the sums themselves (mass, first moment and inertia about the origin). No
+  /// allocation: the FDM calls it once per step while fuel burns.
+  static MassProperties from_sums(double mass_kg, const Eigen::Vector3d& first_moment_kgm,
+                                  const Eigen::Matrix3d& inertia_kgm2);
+};
+
+/// The running sums (2.210)-(2.212) over mass elements and point masses.
+struct MassSums {
+  double mass_kg = 0.0;
+  Eigen::Vector3d first_moment_kgm = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia_kgm2 = Eigen::Matrix3d::Zero();  // about the body origin
+  void add(const MassElement& e);
+  void add_point_mass(double mass_kg, const Eigen::Vector3d& cm_body_m);
+  MassProperties properties() const { return MassProperties::from_sums(mass_kg, first_moment_kgm, inertia_kgm2); }
 };
 
 /// The generalized mass matrix M of spec (2.24).

@@ -37,6 +37,10 @@ RigidBodyState initial_state(const InitialConditions& ic, const Environment& env
 /// `discrete`: a pure function of its arguments (what RK4 evaluates four times per step).
 RigidBodyDerivative vehicle_derivative(const Vehicle& vehicle, const Environment& env, const RigidBodyState& s,
                                        const Controls& controls, std::span<const double> discrete);
+/// The same with other mass properties than the vehicle's initial ones (fuel burnt).
+RigidBodyDerivative vehicle_derivative(const Vehicle& vehicle, const MassProperties& mass, const Environment& env,
+                                       const RigidBodyState& s, const Controls& controls,
+                                       std::span<const double> discrete);
 
 class Simulation {
  public:
@@ -70,6 +74,15 @@ class Simulation {
   /// The components' discrete states (engine running, friction anchors, ...).
   const std::vector<double>& discrete_states() const { return discrete_; }
   const Controls& controls() const { return controls_; }  // the inputs of the last step
+  /// Fuel in each of the vehicle's tanks; it burns once per step (after RK4) at the engines' fuel
+  /// flow, drawn equally from the tanks that are not empty, and the mass properties follow.
+  const std::vector<double>& fuel_kg() const { return fuel_kg_; }
+  double fuel_total_kg() const;
+  /// The mass properties of this instant (the vehicle's, with the fuel now in the tanks).
+  const MassProperties& mass() const { return mass_; }
+  /// Fuel freeze: the tanks keep their contents (a long test at constant weight).
+  void set_fuel_frozen(bool frozen) { fuel_frozen_ = frozen; }
+  bool fuel_frozen() const { return fuel_frozen_; }
   FlightConditions conditions() const { return flight_conditions(state_, env_, controls_); }
   /// The same with other inputs (a trimmed state before its first step, say).
   FlightConditions conditions(const Controls& controls) const { return flight_conditions(state_, env_, controls); }
@@ -85,6 +98,12 @@ class Simulation {
   RigidBodyState state_;
   std::vector<double> discrete_;  // the components' discrete states (sized once per vehicle)
   Controls controls_;
+  std::vector<double> fuel_kg_;   // per tank (sized once per vehicle)
+  MassProperties mass_;
+  bool fuel_frozen_ = false;
+  void burn_fuel(double dt_s);
+  void load_fuel();  // the vehicle's initial loading
+  Controls fed(const Controls& c) const;  // with no fuel left, the mixture is cut off
 };
 
 }  // namespace fdm

@@ -18,13 +18,26 @@ struct Limits {
   std::optional<double> never_exceed_ias_mps;  // V_NE, indicated
 };
 
+/// A fuel tank: a variable point mass (spec 2.7) at the tank's centre.
+struct FuelTank {
+  std::string name;
+  Eigen::Vector3d cm_body_m = Eigen::Vector3d::Zero();
+  double capacity_kg = 0.0;
+  double initial_kg = 0.0;  // the loading the vehicle starts with
+};
+
 class Vehicle {
  public:
   Vehicle(std::string name, std::vector<MassElement> mass_elements,
-          std::vector<std::unique_ptr<ForceModel>> force_models, Limits limits = {});
+          std::vector<std::unique_ptr<ForceModel>> force_models, Limits limits = {},
+          std::vector<FuelTank> tanks = {});
 
   const std::string& name() const { return name_; }
+  /// With the tanks at their initial contents.
   const MassProperties& mass() const { return mass_; }
+  /// With the tanks holding fuel_kg[i] (one per tank). No allocation.
+  MassProperties mass_with_fuel(std::span<const double> fuel_kg) const;
+  const std::vector<FuelTank>& fuel_tanks() const { return tanks_; }
   const std::vector<MassElement>& mass_elements() const { return mass_elements_; }
   const Limits& limits() const { return limits_; }
   /// The same vehicle with other mass elements (another loading); the components are shared.
@@ -61,10 +74,13 @@ class Vehicle {
  private:
   std::string name_;
   std::vector<MassElement> mass_elements_;
+  std::vector<FuelTank> tanks_;
+  MassSums dry_;  // the elements without the fuel
   MassProperties mass_;
   std::vector<std::shared_ptr<const ForceModel>> force_models_;  // immutable: shared by loadings
   Limits limits_;
   void initialize(ComponentStates& x, std::vector<double>& d, bool in_flight) const;
+  static MassSums sums_of(const std::vector<MassElement>& elements);
 
   // Where each model's states start in the vehicle's state vectors.
   struct Slice {
