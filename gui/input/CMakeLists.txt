@@ -12,9 +12,9 @@ add_library(flightsim_input_core STATIC
 target_include_directories(flightsim_input_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(flightsim_input_core PUBLIC fdm PRIVATE tinyxml2::tinyxml2 flightsim_options)
 
-add_library(flightsim_input STATIC src/sdl_devices.cpp src/input_engine.cpp src/input_thread.cpp)
+add_library(flightsim_input STATIC src/sdl_devices.cpp src/input_engine.cpp src/input_thread.cpp src/probe.cpp)
 target_link_libraries(flightsim_input PUBLIC flightsim_input_core fdm_rt Threads::Threads
                       PRIVATE SDL2::SDL2 flightsim_options)
 
 add_executable(flightsim-input src/probe_main.cpp)
-target_link_libraries(flightsim-input PRIVATE flightsim_input SDL2::SDL2 flightsim_options)
+target_link_libraries(flightsim-input PRIVATE flightsim_input flightsim_options)

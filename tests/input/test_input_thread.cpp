@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <stdexcept>
 #include <thread>
 
 #include "fdm/rt/runtime.h"
@@ -121,6 +122,14 @@ TEST_F(InputThreadTest, ACorruptMappingFileIsReportedAndSaveWritesANewOne) {
   EXPECT_EQ(back.error, "");
   ASSERT_NE(back.mappings.find(m.guid), nullptr);
   EXPECT_EQ(*back.mappings.find(m.guid), m);
+}
+
+TEST_F(InputThreadTest, ARateOutOfRangeIsRefused) {
+  for (double rate : {0.0, -5.0, 1e9, std::nan("")}) {
+    InputConfig c = config();
+    c.rate_hz = rate;
+    EXPECT_THROW(InputThread{c}, std::invalid_argument) << rate;
+  }
 }
 
 TEST_F(InputThreadTest, EndToEndAStickMovesTheControlsOfTheRunningFdm) {

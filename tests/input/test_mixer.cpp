@@ -28,7 +28,7 @@ DeviceMapping quadrant() {
 
 DeviceState stick_state(int roll, int pitch, int throttle = 32767, int yaw = 0) {
   DeviceState s;
-  s.axes = {roll, pitch, throttle, yaw};
+  s.axes = {roll, pitch, yaw, throttle};  // a twist stick: axis 2 twist, 3 throttle
   s.buttons.assign(8, 0);
   s.hats.assign(1, 0);
   return s;
@@ -190,7 +190,7 @@ TEST(Mixer, RemapTakesEffectAtOnce) {
   m.connect(1, linear_stick(kStickGuid));
   m.update(1, stick_state(0, 0, 0, 16384));
   DeviceMapping map = linear_stick(kStickGuid);
-  map.axes = {{3, AxisAction::Pitch, {}, {}}};  // pitch on the twist, nothing else
+  map.axes = {{2, AxisAction::Pitch, {}, {}}};  // pitch on the twist, nothing else
   m.remap(map);
   m.step(kDt);
   EXPECT_NEAR(m.controls().pitch, 16384.0 / 32767.0, kTol);

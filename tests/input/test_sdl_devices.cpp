@@ -61,7 +61,7 @@ TEST_F(SdlInput, AFlightStickIsFoundWithItsGuidAndGetsTheStickDefaults) {
   EXPECT_EQ(d->mapping, default_mapping(d->info));
 
   stick.axis(0, 24000);   // roll, dead zone 0.05 and expo 0.3 by default
-  stick.axis(2, -32768);  // throttle lever fully forward
+  stick.axis(3, -32768);  // throttle lever fully forward (axis 2 is the twist)
   cycle();
   const double x = (24000.0 / 32767.0 - 0.05) / 0.95;
   EXPECT_NEAR(c().roll, 0.7 * x + 0.3 * x * x * x, kTol);

@@ -37,8 +37,13 @@ DeviceMapping stick_defaults(const DeviceInfo& d) {
   DeviceMapping m;
   if (d.axes > 0) m.axes.push_back(axis(0, A::Roll, kStickDeadZone, kStickExpo));
   if (d.axes > 1) m.axes.push_back(axis(1, A::Pitch, kStickDeadZone, kStickExpo));
-  if (d.axes > 2) m.axes.push_back(axis(2, A::Throttle, 0.0, 0.0, /*invert=*/true));
-  if (d.axes > 3) m.axes.push_back(axis(3, A::Yaw, kStickDeadZone, kStickExpo));
+  // Sticks with a twist report it before the throttle (Linux: ABS_RZ before ABS_THROTTLE); a
+  // three-axis stick has a throttle and no twist.
+  if (d.axes == 3) m.axes.push_back(axis(2, A::Throttle, 0.0, 0.0, /*invert=*/true));
+  if (d.axes > 3) {
+    m.axes.push_back(axis(2, A::Yaw, kStickDeadZone, kStickExpo));
+    m.axes.push_back(axis(3, A::Throttle, 0.0, 0.0, /*invert=*/true));
+  }
   if (d.buttons > 0) m.buttons.push_back({0, B::Brakes});
   if (d.buttons > 1) m.buttons.push_back({1, B::ViewNext});
   if (d.hats > 0)

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <stdexcept>
+#include <string>
 
 namespace flightsim::input {
 namespace {
@@ -19,8 +21,16 @@ Overload(F...) -> Overload<F...>;
 
 }  // namespace
 
+namespace {
+InputConfig checked(InputConfig c) {
+  if (!(c.rate_hz >= 1.0 && c.rate_hz <= 10000.0))
+    throw std::invalid_argument("input: rate_hz must be from 1 to 10000, not " + std::to_string(c.rate_hz));
+  return c;
+}
+}  // namespace
+
 InputThread::InputThread(InputConfig config)
-    : config_(std::move(config)),
+    : config_(checked(std::move(config))),
       loaded_(load_mappings(config_.mapping_file)),
       engine_(loaded_.mappings, config_.rates, config_.levers),
       events_(config_.event_capacity),

@@ -3,7 +3,8 @@
 //   controller (SDL game-controller layout): left stick roll and pitch, right stick x yaw,
 //     triggers toe brakes, A/Y throttle down/up, B brakes, X parking brake, shoulders flaps
 //     up/down, d-pad up/down trim nose down/up, d-pad left/right view, start pause, back reset;
-//   flight stick: axis 0 roll, 1 pitch, 2 throttle (lever forward = full), 3 yaw (twist);
+//   flight stick: axis 0 roll, 1 pitch, then 2 yaw (twist) and 3 throttle (lever forward =
+//     full), or 2 throttle on a stick with three axes;
 //     trigger brakes, hat up/down trim nose down/up, hat left/right flaps up/down;
 //   throttle quadrant: axis 0 throttle, 1 mixture, 2 collective (lever forward = full);
 //     buttons 0/1 flaps up/down.

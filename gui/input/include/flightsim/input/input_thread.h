@@ -30,7 +30,7 @@
 namespace flightsim::input {
 
 struct InputConfig {
-  double rate_hz = 200.0;
+  double rate_hz = 200.0;  // polls per second, 1 to 10000 (100 or more for smooth flying)
   std::filesystem::path mapping_file = default_mapping_path();
   DigitalRates rates;
   LeverKeys levers = LeverKeys::Throttle;
@@ -58,7 +58,7 @@ struct InputStatus {
 class InputThread {
  public:
   /// Reads the mapping file (a bad one is set aside, see status()) and initializes SDL (throws
-  /// std::runtime_error if SDL cannot start).
+  /// std::runtime_error if SDL cannot start, std::invalid_argument for a rate out of range).
   explicit InputThread(InputConfig config);
   ~InputThread();
   InputThread(const InputThread&) = delete;
