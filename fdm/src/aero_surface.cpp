@@ -1,5 +1,6 @@
 #include "fdm/aero_surface.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -12,6 +13,16 @@ LocalFlow local_flow(const FlightConditions& c, const Eigen::Vector3d& r_body_m)
   f.speed_mps = f.vel_body_mps.norm();
   f.dynamic_pressure_Pa = 0.5 * c.air.density_kg_m3 * f.speed_mps * f.speed_mps;
   f.angles = aero_angles(f.vel_body_mps);
+  const double u = f.vel_body_mps.x(), v = f.vel_body_mps.y(), w = f.vel_body_mps.z();
+  const double v_xz = std::sqrt(u * u + w * w);
+  if (v_xz > 0.0) {
+    f.sin_alpha = w / v_xz;
+    f.cos_alpha = u / v_xz;
+  }
+  if (f.speed_mps > 0.0) {
+    f.sin_beta = std::clamp(v / f.speed_mps, -1.0, 1.0);  // as aero_angles' asin
+    f.cos_beta = v_xz / f.speed_mps;
+  }
   return f;
 }
 
@@ -31,11 +42,15 @@ ForcesMoments surface_forces(const LocalFlow& flow, const Coefficients& k, doubl
   ForcesMoments out;
   const double qS = flow.dynamic_pressure_Pa * area_m2;
   if (!(qS > 0.0)) return out;  // at rest: nothing, and no 0 * inf from the tables
-  const double alpha = flow.angles.alpha_rad, beta = flow.angles.beta_rad;
+  const double sa = flow.sin_alpha, ca = flow.cos_alpha, sb = flow.sin_beta, cb = flow.cos_beta;
   const Eigen::Vector3d F_a = qS * Eigen::Vector3d(k.drag, k.side, k.lift);                 // (2.53)-(2.55)
   const Eigen::Vector3d M_s = qS * length_m * Eigen::Vector3d(-k.roll, k.pitch, -k.yaw);  // (2.56)-(2.58)
-  out.force_body_N = dcm_body_from_aero(alpha, beta) * F_a;                                  // (2.59)
-  out.moment_body_Nm = dcm_body_from_stability(alpha) * M_s + r_body_m.cross(out.force_body_N);  // (2.60)
+  // (2.59) and (2.60) with the matrices (2.47) and (2.45) written out, see rotations.h.
+  out.force_body_N = Eigen::Vector3d(-ca * cb * F_a.x() - ca * sb * F_a.y() + sa * F_a.z(),
+                                     -sb * F_a.x() + cb * F_a.y(),
+                                     -sa * cb * F_a.x() - sa * sb * F_a.y() - ca * F_a.z());
+  const Eigen::Vector3d M_b(-ca * M_s.x() + sa * M_s.z(), M_s.y(), -sa * M_s.x() - ca * M_s.z());
+  out.moment_body_Nm = M_b + r_body_m.cross(out.force_body_N);
   return out;
 }
 

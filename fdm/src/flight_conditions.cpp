@@ -1,5 +1,7 @@
 #include "fdm/flight_conditions.h"
 
+#include <cmath>
+
 namespace fdm {
 
 FlightConditions flight_conditions(const RigidBodyState& s, const Environment& env, const Controls& controls) {
@@ -8,6 +10,10 @@ FlightConditions flight_conditions(const RigidBodyState& s, const Environment& e
   c.position = env.earth.ellipsoid.to_geodetic_trig(s.pos_ecef_m);
   c.pos_ecef_m = s.pos_ecef_m;
   c.terrain = env.terrain.get();
+  if (c.terrain) {
+    c.latitude_rad = std::atan2(c.position.sin_lat, c.position.cos_lat);
+    c.longitude_rad = std::atan2(c.position.sin_lon, c.position.cos_lon);
+  }
   const Eigen::Matrix3d T_ned_from_ecef = Ellipsoid::dcm_ned_from_ecef(c.position);
   c.T_ecef_from_body = s.att_ecef.normalized().toRotationMatrix();
   c.T_body_from_ned = (T_ned_from_ecef * c.T_ecef_from_body).transpose();

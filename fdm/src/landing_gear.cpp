@@ -64,8 +64,7 @@ GearContact LandingGearLeg::evaluate(const FlightConditions& c, std::span<const 
 
   // The terrain under the unloaded wheel.
   const double h = c.position.height_m;
-  const double lat = std::atan2(c.position.sin_lat, c.position.cos_lat);
-  const double lon = std::atan2(c.position.sin_lon, c.position.cos_lon);
+  const double lat = c.latitude_rad, lon = c.longitude_rad;
   const double r = kMeanRadius_m + h;
   Geodetic w;
   w.latitude_rad = lat + re.x() / r;

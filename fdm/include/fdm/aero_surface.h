@@ -30,6 +30,9 @@ struct LocalFlow {
   double speed_mps = 0.0;
   double dynamic_pressure_Pa = 0.0;
   AeroAngles angles;
+  // Their sines and cosines, from the velocity's components (no trigonometric calls):
+  // cos(alpha) = u / sqrt(u^2 + w^2), sin(beta) = v / V, cos(beta) = sqrt(u^2 + w^2) / V.
+  double sin_alpha = 0.0, cos_alpha = 1.0, sin_beta = 0.0, cos_beta = 1.0;
 };
 LocalFlow local_flow(const FlightConditions& c, const Eigen::Vector3d& r_body_m);
 

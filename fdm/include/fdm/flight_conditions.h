@@ -23,6 +23,9 @@ struct FlightConditions {
   /// The environment's ground, for the landing gear; not owned (the environment's shared_ptr
   /// keeps it alive); null: no ground.
   const Terrain* terrain = nullptr;
+  /// Latitude and longitude as angles, for the terrain's queries; computed (two atan2) only when
+  /// there is a terrain.
+  double latitude_rad = 0.0, longitude_rad = 0.0;
   Eigen::Matrix3d T_ecef_from_body;       // of the normalized attitude quaternion
   Eigen::Matrix3d T_body_from_ned;
   Eigen::Vector3d vel_ned_mps;            // relative to the Earth
