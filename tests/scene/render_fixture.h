@@ -15,10 +15,6 @@ render::OffscreenRenderer& renderer();
 scene::Scene& default_scene();
 scene::Scene& flat_scene();
 
-/// The vehicle at a local plane point (east, north) at `height_m` above the ground, with Euler
-/// angles [deg] relative to the local NED frame.
-fdm::rt::Snapshot placed(const scene::Scene& s, const Eigen::Vector2d& en, double height_m, double heading_deg,
-                         double pitch_deg = 0.0, double roll_deg = 0.0);
 /// The snapshot on the threshold of runway 09, on the centreline, level, heading down the runway.
 fdm::rt::Snapshot on_threshold(const scene::Scene& s, double pitch_deg = 0.0, double roll_deg = 0.0);
 

@@ -2,6 +2,8 @@
 // cockpit and chase views, the camera moving a little every frame so nothing is cached.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+
 #include "render/offscreen_renderer.h"
 #include "render/scenario_state.h"
 #include "scene/scene.h"
@@ -10,11 +12,17 @@ namespace {
 
 using namespace flightsim;
 
+fdm::rt::Snapshot threshold(const fdm::HeightfieldTerrain& t) {
+  const fdm::PavedArea& rw = t.parameters().airfield.runway;
+  const Eigen::Vector2d along(std::sin(rw.heading_rad), std::cos(rw.heading_rad));
+  return render::placed_snapshot(t, rw.centre_en_m - (0.5 * rw.length_m - 10.0) * along, 1.33, 92.0, 2.1);
+}
+
 struct World {
   scene::Scene scene;
   render::OffscreenRenderer renderer{1280, 720};
-  fdm::rt::Snapshot snapshot =
-      render::run_scenario_to(FLIGHTSIM_DATA_DIR "/scene/c172_runway.xml", 0.0, scene.shared_terrain());
+  // The C172 on the threshold of runway 09, as data/scene/c172_runway.xml places it.
+  fdm::rt::Snapshot snapshot = threshold(scene.terrain());
 };
 
 World& world() {
@@ -39,8 +47,9 @@ void frames(benchmark::State& state, scene::View view) {
 
 void BM_Cockpit1280x720(benchmark::State& s) { frames(s, scene::View::Cockpit); }
 void BM_Chase1280x720(benchmark::State& s) { frames(s, scene::View::Chase); }
-BENCHMARK(BM_Cockpit1280x720)->Unit(benchmark::kMillisecond)->MinTime(3.0);
-BENCHMARK(BM_Chase1280x720)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+// Wall time: llvmpipe draws on its own threads, the calling thread mostly waits in glFinish.
+BENCHMARK(BM_Cockpit1280x720)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK(BM_Chase1280x720)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 
 }  // namespace
 

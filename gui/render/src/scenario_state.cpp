@@ -1,9 +1,11 @@
 #include "render/scenario_state.h"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "fdm/instruments.h"
+#include "fdm/rotations.h"
 #include "fdm/scenario.h"
 #include "fdm/trajectory.h"
 #include "fdm/vehicle_reader.h"
@@ -26,6 +28,21 @@ fdm::rt::Snapshot snapshot_of(const fdm::Simulation& sim) {
   s.controls = sim.controls();
   s.instruments = fdm::instrument_data(sim);
   return s;
+}
+
+fdm::rt::Snapshot placed_snapshot(const fdm::HeightfieldTerrain& t, const Eigen::Vector2d& en, double height_m,
+                                  double heading_deg, double pitch_deg, double roll_deg) {
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  const fdm::Geodetic g = t.geodetic_from_local(en, t.height_at(en) + height_m);
+  const Eigen::Vector3d r = fdm::Ellipsoid::wgs84().to_ecef(g);
+  const Eigen::Matrix3d ned_from_ecef = fdm::Ellipsoid::dcm_ned_from_ecef(g.latitude_rad, g.longitude_rad);
+  const fdm::EulerAngles e{roll_deg * kDeg, pitch_deg * kDeg, heading_deg * kDeg};
+  // att_ecef: the active rotation body -> ECEF, i.e. T_ecef_from_body = T_ecef_from_ned T_ned_from_body.
+  const Eigen::Quaterniond q(ned_from_ecef.transpose() * fdm::dcm_body_from_reference(e).transpose());
+  fdm::rt::Snapshot snap;
+  snap.pos_ecef_m = {r.x(), r.y(), r.z()};
+  snap.att_ecef_wxyz = {q.w(), q.x(), q.y(), q.z()};
+  return snap;
 }
 
 fdm::rt::Snapshot run_scenario_to(const std::filesystem::path& file, double time_s,

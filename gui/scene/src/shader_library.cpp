@@ -1,8 +1,8 @@
 #include "scene/shader_library.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include <osg/Shader>
@@ -47,14 +47,14 @@ osg::ref_ptr<osg::Program> ShaderLibrary::program(const std::string& name) {
 }
 
 std::string ShaderLibrary::explain(const std::string& name, const std::string& log, const std::string& stage) const {
-  static const std::regex line_re(R"(^\s*(\d+):(\d+)\((\d+)\):\s*(.*)$)");
   std::istringstream in(log);
   std::string line, out;
   for (; std::getline(in, line);) {
-    std::smatch m;
-    if (std::regex_match(line, m, line_re)) {
-      const std::string file = m[1] == "1" ? "common.glsl" : name + "." + stage;
-      out += (dir_ / file).string() + ":" + m[2].str() + ": " + m[4].str() + "\n";
+    // Mesa: "SOURCE:LINE(COLUMN): message".
+    int source = 0, number = 0, column = 0, used = 0;
+    if (std::sscanf(line.c_str(), " %d:%d(%d): %n", &source, &number, &column, &used) == 3 && used > 0) {
+      const std::string file = source == 1 ? "common.glsl" : name + "." + stage;
+      out += (dir_ / file).string() + ":" + std::to_string(number) + ": " + line.substr(used) + "\n";
     } else if (!line.empty()) {
       out += (dir_ / (name + "." + stage)).string() + ": " + line + "\n";
     }

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "fdm/heightfield_terrain.h"
 #include "fdm/rt/snapshot.h"
 #include "fdm/simulation.h"
 #include "fdm/terrain.h"
@@ -12,6 +13,11 @@ namespace flightsim::render {
 
 /// The snapshot fields a renderer reads (state, sample, controls, instruments) of a simulation.
 fdm::rt::Snapshot snapshot_of(const fdm::Simulation& sim);
+
+/// A vehicle at rest at a point of the scene's terrain: local plane (east, north) [m], height above
+/// the ground [m], Euler angles relative to the local NED frame [deg] (tests, benchmarks, views).
+fdm::rt::Snapshot placed_snapshot(const fdm::HeightfieldTerrain& terrain, const Eigen::Vector2d& en, double height_m,
+                                  double heading_deg, double pitch_deg = 0.0, double roll_deg = 0.0);
 
 fdm::rt::Snapshot run_scenario_to(const std::filesystem::path& scenario, double time_s,
                                   std::shared_ptr<const fdm::Terrain> terrain);
