@@ -28,41 +28,11 @@ int catch_up_frames(const RuntimeConfig& c, double frame_s) {
   return std::max(1, static_cast<int>(std::floor(c.max_lag_s / frame_s + 1e-9)));
 }
 
-void name_fault(Fault& f, const char* what, int axis) {
-  std::snprintf(f.variable.data(), f.variable.size(), "%s.%c", what, "xyzw"[axis]);
-}
-
-// The first non-finite or diverging component of the state, or nullopt. The velocity and the
-// body rate are checked first: forces and moments act on them, and attitude and position are
-// their integrals, so a bad force or moment (a NaN) shows in all four by the end of an RK4 step
-// and the fault should name the variable it acted on, not one it spread to.
-bool find_fault(const RigidBodyState& s, const RuntimeConfig& c, Fault& f) {
-  auto check = [&](const Eigen::Vector3d& v, const char* what, double limit) {
-    for (int i = 0; i < 3; ++i)
-      if (!std::isfinite(v[i]) || std::abs(v[i]) > limit) {
-        name_fault(f, what, i);
-        f.value = v[i];
-        return true;
-      }
-    return false;
-  };
-  if (check(s.vel_body_mps, "vel_body_mps", c.max_speed_mps) || check(s.omega_body_rps, "omega_body_rps", c.max_rate_rps))
-    return true;
-  const Eigen::Vector4d q = s.att_ecef.coeffs();  // x, y, z, w
-  for (int i = 0; i < 4; ++i)
-    if (!std::isfinite(q[i])) {
-      name_fault(f, "att_ecef", i);
-      f.value = q[i];
-      return true;
-    }
-  if (check(s.pos_ecef_m, "pos_ecef_m", 1.0e9)) return true;
-  for (Eigen::Index i = 0; i < s.components.size(); ++i)  // the components' own states (shaft speeds, ...)
-    if (!std::isfinite(s.components[i])) {
-      std::snprintf(f.variable.data(), f.variable.size(), "components[%d]", static_cast<int>(i));
-      f.value = s.components[i];
-      return true;
-    }
-  return false;
+// What apply() rejects (and counts in the telemetry).
+bool acceptable(const Command& c) {
+  if (c.kind == Command::Kind::SetTimeAcceleration) return c.value >= 0.25 && c.value <= 16.0;
+  if (c.kind == Command::Kind::ChangeVehicle) return c.vehicle != nullptr;
+  return true;
 }
 
 std::int64_t seconds_to_ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
@@ -77,6 +47,7 @@ Runtime::Runtime(Simulation sim, RuntimeConfig config, Clock* clock)
       pacer_(sim_.step_s() * steps_per_frame_, catch_up_frames(config_, sim_.step_s() * steps_per_frame_)),
       commands_(config_.command_capacity) {
   if (config_.sample_capacity > 0) samples_ = std::make_unique<SpscRing<TrajectoryPoint>>(config_.sample_capacity);
+  if (config_.record_capacity > 0) records_ = std::make_unique<SpscRing<StreamRecord>>(config_.record_capacity);
   if (config_.sample_every_steps == 0) config_.sample_every_steps = 1;
   if (!config_.log) config_.log = [](std::string_view line) { std::fprintf(stderr, "%.*s\n", int(line.size()), line.data()); };
   publish();  // readers see the initial state before the thread starts
@@ -127,6 +98,8 @@ void Runtime::run() {
   choose_scheduling();
   state_ = RunState::Running;
   pacer_.start(clock_.now_ns());
+  if (!recorded_start_) record_step();  // the state the recording starts from (serial 0)
+  recorded_start_ = true;
   publish();
   const std::int64_t max_sleep_ns = seconds_to_ns(config_.max_sleep_s);
   while (!shutdown_) {
@@ -152,6 +125,7 @@ void Runtime::run() {
 }
 
 void Runtime::apply(Command& c) {
+  if (records_) record_command(c);  // before the switch: ChangeVehicle moves the vehicle out
   switch (c.kind) {
     case Command::Kind::Pause:
       if (state_ == RunState::Running) state_ = RunState::Paused;
@@ -175,7 +149,7 @@ void Runtime::apply(Command& c) {
       pacer_.start(clock_.now_ns());
       break;
     case Command::Kind::SetTimeAcceleration:
-      if (c.value >= 0.25 && c.value <= 16.0)
+      if (acceptable(c))
         pacer_.set_time_acceleration(c.value, clock_.now_ns());
       else
         ++telemetry_.rejected_commands;
@@ -185,7 +159,7 @@ void Runtime::apply(Command& c) {
       break;
     case Command::Kind::ChangeVehicle:
       // Rare and not on the hot path: the old vehicle may be freed here.
-      if (c.vehicle)
+      if (acceptable(c))
         sim_.change_vehicle(std::move(c.vehicle));
       else
         ++telemetry_.rejected_commands;
@@ -223,32 +197,45 @@ void Runtime::run_due_steps() {
 
 bool Runtime::integrate_one() {
   const Controls inputs = inputs_.load();  // one consistent set for the whole step
-  const RigidBodyState before = sim_.state();
-  const std::uint64_t before_step = sim_.step_count();
-  sim_.step(inputs);
-  Fault f;
-  if (find_fault(sim_.state(), config_, f)) {
-    sim_.rewind_to(before, before_step);  // keep the last good state, with its step and time
-    f.active = true;
-    f.step = before_step;
-    f.time_s = sim_.time_s();
-    f.inputs = inputs;
-    fault_ = f;
+  if (!integrate_step(sim_, inputs, freezes_, {config_.max_speed_mps, config_.max_rate_rps}, fault_)) {
     state_ = RunState::Faulted;
+    record(FaultRecord{serial_, fault_});
     return false;
   }
-  if (freezes_.position || freezes_.attitude) {
-    RigidBodyState s = sim_.state();
-    if (freezes_.position) s.pos_ecef_m = before.pos_ecef_m;
-    if (freezes_.attitude) {
-      s.att_ecef = before.att_ecef;
-      s.omega_body_rps = before.omega_body_rps;
-    }
-    sim_.set_state(s);
-  }
+  ++serial_;
+  record_step();
   if (samples_ && sim_.step_count() % config_.sample_every_steps == 0 && !samples_->push(sample(sim_)))
     ++telemetry_.sample_overruns;
   return true;
+}
+
+void Runtime::record(const StreamRecord& r) {
+  if (records_ && !records_->push(r)) ++telemetry_.record_overruns;
+}
+
+// Built in its slot of the ring: the state is copied once, not three times.
+void Runtime::record_step() {
+  if (!records_) return;
+  const bool pushed = records_->push_with([this](StreamRecord& slot) {
+    StepRecord& r = slot.emplace<StepRecord>();
+    r.serial = serial_;
+    r.step = sim_.step_count();
+    r.inputs = sim_.controls();
+    to_plain(sim_.state(), r.state);
+  });
+  if (!pushed) ++telemetry_.record_overruns;
+}
+
+void Runtime::record_command(const Command& c) {
+  CommandRecord r;
+  r.serial = serial_;
+  r.kind = c.kind;
+  r.accepted = acceptable(c);
+  r.value = c.value;
+  r.freezes = c.freezes;
+  r.initial = to_plain(c.initial);
+  if (c.vehicle) std::snprintf(r.vehicle_name.data(), r.vehicle_name.size(), "%s", c.vehicle->name().c_str());
+  record(r);
 }
 
 void Runtime::publish() {
@@ -287,6 +274,7 @@ void Runtime::publish() {
 void Runtime::raise(EventKind kind, double value, double limit) {
   recent_events_[event_count_ % kRecentEvents] = Event{kind, sim_.time_s(), value, limit};
   ++event_count_;
+  record(EventRecord{serial_, Event{kind, sim_.time_s(), value, limit}});
 }
 
 void Runtime::check_limits(const InstrumentData& d) {

@@ -7,7 +7,9 @@
 //   commands   -> MpmcQueue<Command>, applied in order at step boundaries;
 //   pilot input -> Seqlock<Controls>, the latest value, read once per step;
 //   state out  <- Seqlock<Snapshot>, read by any number of readers at their own rate;
-//   samples    <- SpscRing<TrajectoryPoint>, every Nth step, for one recorder.
+//   samples    <- SpscRing<TrajectoryPoint>, every Nth step, for one reader of the trajectory;
+//   records    <- SpscRing<StreamRecord>, every step with its inputs, every command, event and
+//                 fault, in order, for one recorder (fdm/rt/step_record.h).
 // The hot path (integrate, publish) allocates nothing, takes no lock and does no I/O.
 #include <atomic>
 #include <cstdint>
@@ -24,7 +26,10 @@
 #include "fdm/rt/pacer.h"
 #include "fdm/rt/seqlock.h"
 #include "fdm/rt/snapshot.h"
+#include "fdm/rt/snapshot_source.h"
 #include "fdm/rt/spsc_ring.h"
+#include "fdm/rt/step.h"
+#include "fdm/rt/step_record.h"
 #include "fdm/simulation.h"
 
 namespace fdm::rt {
@@ -45,6 +50,10 @@ struct RuntimeConfig {
   /// Sample stream for a recorder: capacity in samples (0: none) and the steps between samples.
   std::size_t sample_capacity = 0;
   std::uint64_t sample_every_steps = 1;
+  /// Per-step stream for a recorder: capacity in records (0: none). A recorder that drains it
+  /// every 0.1 s at 100 Hz needs some 10 records a cycle; the default room of a recorder is
+  /// several seconds (fdm/record/recorder.h).
+  std::size_t record_capacity = 0;
   /// Divergence limits: a state beyond them is a fault, like a non-finite one.
   double max_speed_mps = 1.0e4;
   double max_rate_rps = 1.0e3;
@@ -56,11 +65,11 @@ struct RuntimeConfig {
   std::function<void(std::string_view)> log;
 };
 
-class Runtime {
+class Runtime final : public SnapshotSource {
  public:
   /// `clock` must outlive the runtime; nullptr means the process's monotonic clock.
   Runtime(Simulation sim, RuntimeConfig config = {}, Clock* clock = nullptr);
-  ~Runtime();  // shuts the thread down and joins it
+  ~Runtime() override;  // shuts the thread down and joins it
   Runtime(const Runtime&) = delete;
   Runtime& operator=(const Runtime&) = delete;
 
@@ -76,10 +85,13 @@ class Runtime {
   /// From any one thread at a time (the input thread): the inputs for the next steps.
   void set_inputs(const Controls& c) { inputs_.store(c); }
   /// From any thread, at any rate.
-  Snapshot snapshot() const { return snapshot_.load(); }
-  std::uint64_t snapshot_version() const { return snapshot_.version(); }
+  Snapshot snapshot() const override { return snapshot_.load(); }
+  std::uint64_t snapshot_version() const override { return snapshot_.version(); }
   /// From one recorder thread: the next sample of the stream, if any.
   std::optional<TrajectoryPoint> next_sample() { return samples_ ? samples_->pop() : std::nullopt; }
+  /// From one recorder thread: the next record of the per-step stream, if any.
+  std::optional<StreamRecord> next_record() { return records_ ? records_->pop() : std::nullopt; }
+  const RuntimeConfig& config() const { return config_; }
 
   /// The simulation, for inspection once the thread has stopped (not while it runs).
   const Simulation& simulation() const { return sim_; }
@@ -93,6 +105,9 @@ class Runtime {
   void publish();
   void check_limits(const InstrumentData& d);
   void raise(EventKind kind, double value, double limit);
+  void record(const StreamRecord& r);
+  void record_command(const Command& c);
+  void record_step();
 
   Simulation sim_;
   RuntimeConfig config_;
@@ -104,6 +119,7 @@ class Runtime {
   Seqlock<Controls> inputs_;
   Seqlock<Snapshot> snapshot_;
   std::unique_ptr<SpscRing<TrajectoryPoint>> samples_;
+  std::unique_ptr<SpscRing<StreamRecord>> records_;
   std::thread thread_;
   std::atomic<bool> finished_{false};  // set by the thread as its last act (for stop())
 
@@ -114,6 +130,8 @@ class Runtime {
   Telemetry telemetry_;
   LatencyHistogram compute_hist_, lateness_hist_;
   std::uint64_t published_ = 0;
+  std::uint64_t serial_ = 0;          // steps integrated since construction (never reset)
+  bool recorded_start_ = false;       // the starting state went into the record stream
   std::uint64_t event_count_ = 0;
   std::array<Event, kRecentEvents> recent_events_{};
   bool over_g_ = false, under_g_ = false, overspeed_ = false, below_ground_ = false;  // edge detection

@@ -19,7 +19,8 @@ struct Telemetry {
   std::uint64_t cycles = 0;            // wake-ups that ran at least one step
   std::uint64_t catch_up_steps = 0;    // steps run beyond the first of a cycle (after a stall)
   std::uint64_t dropped_steps = 0;     // steps given up beyond the catch-up bound
-  std::uint64_t sample_overruns = 0;   // samples lost because the recorder fell behind
+  std::uint64_t sample_overruns = 0;   // samples lost because the reader fell behind
+  std::uint64_t record_overruns = 0;   // step-stream records lost because the recorder fell behind
   std::uint64_t rejected_commands = 0; // commands that could not be applied (see the fault text)
 };
 

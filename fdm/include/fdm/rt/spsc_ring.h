@@ -26,6 +26,18 @@ class SpscRing {
     return true;
   }
 
+  /// Fills the next slot in place, `fill(T&)`, for a large T that should not be built and then
+  /// copied; false (and `fill` not called) when the ring is full.
+  template <class Fill>
+  bool push_with(Fill&& fill) {
+    const std::size_t t = tail_.load(std::memory_order_relaxed);
+    const std::size_t next = t + 1 == slots_.size() ? 0 : t + 1;
+    if (next == head_.load(std::memory_order_acquire)) return false;
+    fill(slots_[t]);
+    tail_.store(next, std::memory_order_release);
+    return true;
+  }
+
   std::optional<T> pop() {
     const std::size_t h = head_.load(std::memory_order_relaxed);
     if (h == tail_.load(std::memory_order_acquire)) return std::nullopt;
