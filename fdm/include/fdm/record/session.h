@@ -1,0 +1,38 @@
+#pragma once
+// Between a recording and the simulation it came from: the header of a scenario's flight, and
+// the simulation a header describes (for re-simulation, replay and exports).
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "fdm/record/format.h"
+#include "fdm/rt/runtime.h"
+#include "fdm/scenario.h"
+
+namespace fdm::record {
+
+struct FileChecksum {
+  std::uint32_t crc32 = 0;
+  std::uint64_t bytes = 0;
+};
+/// nullopt if the file cannot be read.
+std::optional<FileChecksum> checksum_file(const std::filesystem::path& file);
+
+/// The header of a flight of scenario `sc` (read from `scenario_file`) by `vehicle`.
+RecordingHeader header_for(const Scenario& sc, const std::filesystem::path& scenario_file, const Vehicle& vehicle,
+                           const rt::RuntimeConfig& config = {});
+
+/// Whether the header's vehicle file is there and unchanged since the recording.
+enum class VehicleFileStatus { Matches, Changed, Missing };
+VehicleFileStatus check_vehicle_file(const RecordingHeader& h);
+const char* to_string(VehicleFileStatus s);
+
+/// The environment and the simulation, at its initial conditions, that the header describes.
+Environment environment_of(const RecordingHeader& h);
+Simulation simulation_of(const RecordingHeader& h, std::shared_ptr<const Vehicle> vehicle);
+/// Loads the header's vehicle file (FileError if it cannot be read) and builds the simulation.
+Simulation load_simulation(const RecordingHeader& h);
+
+}  // namespace fdm::record

@@ -1,0 +1,75 @@
+#include "fdm/record/recorder.h"
+
+#include <chrono>
+#include <cstdio>
+#include <stdexcept>
+
+namespace fdm::record {
+
+Recorder::Recorder(rt::Runtime& runtime, const RecordingHeader& header, std::unique_ptr<Sink> sink, RecorderOptions options)
+    : runtime_(runtime), header_(header), sink_(std::move(sink)), options_(std::move(options)) {
+  if (runtime_.config().record_capacity == 0)
+    throw std::invalid_argument("recorder: the runtime has no record stream (RuntimeConfig::record_capacity is 0)");
+  if (!options_.log) options_.log = [](std::string_view line) { std::fprintf(stderr, "%.*s\n", int(line.size()), line.data()); };
+}
+
+Recorder::~Recorder() { stop(); }
+
+std::string Recorder::error() const { return status() == Status::Failed ? error_ : std::string(); }
+
+void Recorder::fail() {
+  error_ = writer_->error();
+  status_.store(Status::Failed, std::memory_order_release);
+  options_.log("flightsim: recording stopped: " + error_ + " (the flight goes on)");
+}
+
+void Recorder::start() {
+  if (status() != Status::Idle) return;
+  writer_ = std::make_unique<RecordingWriter>(*sink_, header_);
+  if (!writer_->ok()) return fail();
+  status_.store(Status::Recording, std::memory_order_release);
+  thread_ = std::thread([this] { run(); });
+}
+
+bool Recorder::drain() {
+  while (auto r = runtime_.next_record()) {
+    writer_->add(*r);
+    std::visit([this](const auto& rec) { last_serial_ = rec.serial; }, *r);
+    records_.fetch_add(1, std::memory_order_relaxed);
+    if (writer_->pending_bytes() >= options_.max_chunk_bytes && !writer_->seal()) return false;
+  }
+  return true;
+}
+
+void Recorder::run() {
+  using Clock = std::chrono::steady_clock;
+  const auto poll = std::chrono::duration<double>(options_.poll_interval_s);
+  const auto flush = std::chrono::duration<double>(options_.flush_interval_s);
+  auto last_seal = Clock::now();
+  while (!stop_.load(std::memory_order_acquire)) {
+    bool ok = drain();
+    if (ok && Clock::now() - last_seal >= flush) {
+      ok = writer_->seal();
+      last_seal = Clock::now();
+    }
+    bytes_.store(writer_->bytes_written(), std::memory_order_relaxed);
+    if (!ok) return fail();
+    std::this_thread::sleep_for(poll);
+  }
+  bool ok = drain();
+  if (ok) {
+    writer_->add(EndRecord{last_serial_, runtime_.snapshot().telemetry.record_overruns});
+    ok = writer_->seal();
+  }
+  bytes_.store(writer_->bytes_written(), std::memory_order_relaxed);
+  if (!ok) return fail();
+  status_.store(Status::Stopped, std::memory_order_release);
+}
+
+void Recorder::stop() {
+  if (!thread_.joinable()) return;
+  stop_.store(true, std::memory_order_release);
+  thread_.join();
+}
+
+}  // namespace fdm::record

@@ -1,0 +1,75 @@
+#include "fdm/record/session.h"
+
+#include <chrono>
+#include <fstream>
+#include <iterator>
+#include <vector>
+
+#include "fdm/record/crc32.h"
+#include "fdm/vehicle_reader.h"
+
+namespace fdm::record {
+
+std::optional<FileChecksum> checksum_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return std::nullopt;
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) return std::nullopt;
+  return FileChecksum{crc32(bytes), bytes.size()};
+}
+
+RecordingHeader header_for(const Scenario& sc, const std::filesystem::path& scenario_file, const Vehicle& vehicle,
+                           const rt::RuntimeConfig& config) {
+  RecordingHeader h;
+  h.aircraft = vehicle.name();
+  h.vehicle_file = sc.vehicle_file.string();
+  if (const auto sum = checksum_file(sc.vehicle_file)) {
+    h.vehicle_crc32 = sum->crc32;
+    h.vehicle_bytes = sum->bytes;
+  }
+  h.scenario = sc.name;
+  h.scenario_file = scenario_file.string();
+  h.earth = sc.earth;
+  h.isa_offset_K = sc.isa_offset_K;
+  h.wind = sc.wind_layers;
+  h.initial = rt::to_plain(sc.initial);
+  h.step_s = sc.step_s;
+  h.frame_s = config.frame_s > 0.0 ? config.frame_s : sc.step_s;
+  h.output_interval_s = sc.output_interval_s;
+  h.limits = {config.max_speed_mps, config.max_rate_rps};
+  h.start_unix_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                        std::chrono::system_clock::now().time_since_epoch()).count();
+  return h;
+}
+
+VehicleFileStatus check_vehicle_file(const RecordingHeader& h) {
+  const auto sum = checksum_file(h.vehicle_file);
+  if (!sum) return VehicleFileStatus::Missing;
+  return sum->crc32 == h.vehicle_crc32 && sum->bytes == h.vehicle_bytes ? VehicleFileStatus::Matches
+                                                                         : VehicleFileStatus::Changed;
+}
+
+const char* to_string(VehicleFileStatus s) {
+  switch (s) {
+    case VehicleFileStatus::Matches: return "unchanged";
+    case VehicleFileStatus::Changed: return "CHANGED since the recording";
+    case VehicleFileStatus::Missing: return "MISSING";
+  }
+  return "?";
+}
+
+Environment environment_of(const RecordingHeader& h) {
+  Scenario sc;  // the scenario's own rules for building the environment
+  sc.earth = h.earth;
+  sc.isa_offset_K = h.isa_offset_K;
+  sc.wind_layers = h.wind;
+  return sc.environment();
+}
+
+Simulation simulation_of(const RecordingHeader& h, std::shared_ptr<const Vehicle> vehicle) {
+  return Simulation(std::move(vehicle), environment_of(h), rt::from_plain(h.initial), h.step_s);
+}
+
+Simulation load_simulation(const RecordingHeader& h) { return simulation_of(h, load_vehicle(h.vehicle_file)); }
+
+}  // namespace fdm::record
