@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include <osg/Geode>
+#include <osg/LOD>
 
 #include "scene/mesh_builder.h"
 #include "scene/terrain_mesh.h"
@@ -134,7 +135,7 @@ osg::ref_ptr<osg::Group> make_trees(const fdm::HeightfieldTerrain& t, const Loca
       const bool edge = i > 0 && j > 0 && i + 1 < n && j + 1 < n &&
                         (t.node_cover(i - 1, j) != fdm::LandCover::Forest || t.node_cover(i + 1, j) != fdm::LandCover::Forest ||
                          t.node_cover(i, j - 1) != fdm::LandCover::Forest || t.node_cover(i, j + 1) != fdm::LandCover::Forest);
-      for (int k = 0; k < (edge ? 14 : 2); ++k) {
+      for (int k = 0; k < (edge ? 8 : 1); ++k) {
         const Eigen::Vector2d en = en0 + t.parameters().cell_m * Eigen::Vector2d(hash01(i * 7 + k, j) - 0.5, hash01(i, j * 7 + k) - 0.5);
         const float h = 9.0f + 9.0f * static_cast<float>(hash01(i + k, j - k));
         const float shade = 0.75f + 0.35f * static_cast<float>(hash01(j + 3 * k, i));
@@ -154,10 +155,13 @@ osg::ref_ptr<osg::Group> make_trees(const fdm::HeightfieldTerrain& t, const Loca
     }
   osg::ref_ptr<osg::Group> root = new osg::Group;
   root->setName("trees");
+  // Each patch is drawn only within 3 km of the eye: beyond, single trees are under a pixel.
   for (auto& [key, b] : patches) {
     osg::ref_ptr<osg::Geode> g = new osg::Geode;
     g->addDrawable(b.build().get());
-    root->addChild(g.get());
+    osg::ref_ptr<osg::LOD> lod = new osg::LOD;
+    lod->addChild(g.get(), 0.0f, 3000.0f);
+    root->addChild(lod.get());
   }
   return root;
 }

@@ -10,7 +10,7 @@ namespace flightsim::scene {
 
 osg::ref_ptr<osg::Group> make_buildings(const fdm::HeightfieldTerrain& terrain, const LocalFrame& frame);
 osg::ref_ptr<osg::Group> make_trees(const fdm::HeightfieldTerrain& terrain, const LocalFrame& frame,
-                                    double radius_m = 3500.0);
+                                    double radius_m = 2500.0);
 
 /// The eye point in the tower cab (local frame).
 osg::Vec3d tower_eye(const fdm::HeightfieldTerrain& terrain, const LocalFrame& frame);
