@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "fdm/file_error.h"
+#include "fdm/ground_start.h"
 #include "fdm/instruments.h"
 #include "fdm/piston_engine.h"
 #include "fdm/trim.h"
@@ -19,8 +21,25 @@ std::optional<std::uint64_t> whole_ratio(double num, double den) {
   return static_cast<std::uint64_t>(n);
 }
 
+// <terrain model="flat" elevation="..."/> or <terrain model="default_airfield"/>.
+void read_terrain(const XmlDocument& doc, const XmlElement& t, Scenario& s) {
+  const std::string model = doc.attribute(t, "model");
+  if (model == "default_airfield") {
+    s.heightfield = std::make_shared<const HeightfieldTerrain>(default_heightfield());
+    s.terrain = s.heightfield;
+  } else if (model == "flat") {
+    doc.allow_only(t, {"elevation"});
+    const double h = doc.optional_child_number(t, "elevation", Quantity::Length).value_or(0.0);
+    if (!(std::abs(h) < 1.0e4)) doc.fail(t, "an elevation within +-10 km", format_number(h) + " m");
+    s.terrain = std::make_shared<const FlatTerrain>(h);
+  } else {
+    doc.fail(t, "model=\"flat\" or model=\"default_airfield\"", "model=\"" + model + "\"");
+  }
+}
+
 void read_environment(const XmlDocument& doc, const XmlElement& e, Scenario& s) {
-  doc.allow_only(e, {"isa_offset", "wind"});
+  doc.allow_only(e, {"isa_offset", "wind", "terrain"});
+  if (const XmlElement* t = doc.optional_child(e, "terrain")) read_terrain(doc, *t, s);
   s.isa_offset_K = doc.optional_child_number(e, "isa_offset", Quantity::TemperatureDifference).value_or(0.0);
   if (std::abs(s.isa_offset_K) > 100.0)
     doc.fail(doc.child(e, "isa_offset"), "an ISA offset within +-100 K", format_number(s.isa_offset_K) + " K");
@@ -117,6 +136,32 @@ void solve_trimmed_start(const XmlDocument& doc, const XmlElement& e, Scenario& 
   s.controls = r.controls;
 }
 
+// <ground_start>: at rest on the gear, at a latitude, longitude and heading or on a runway of
+// the default airfield, with the parking brake set.
+void solve_ground_start(const XmlDocument& doc, const XmlElement& e, Scenario& s) {
+  doc.allow_only(e, {"latitude", "longitude", "heading", "runway", "distance_from_threshold"});
+  GroundStart g;
+  if (const XmlElement* rwy = doc.optional_child(e, "runway")) {
+    if (!s.heightfield) doc.fail(*rwy, "a runway start with <terrain model=\"default_airfield\"/>", "another terrain");
+    const std::string end = doc.attribute(*rwy, "end");
+    const double d = doc.optional_child_number(e, "distance_from_threshold", Quantity::Length).value_or(10.0);
+    const auto at = runway_position(*s.heightfield, end, d);
+    if (!at) doc.fail(*rwy, "end=\"\" naming an end of the airfield's runway", "end=\"" + end + "\"");
+    g = *at;
+  } else {
+    g.position.latitude_rad = doc.child_number(e, "latitude", Quantity::Angle);
+    g.position.longitude_rad = doc.child_number(e, "longitude", Quantity::Angle);
+    g.heading_rad = doc.optional_child_number(e, "heading", Quantity::Angle).value_or(0.0);
+  }
+  try {
+    s.initial = ground_start(load_vehicle(s.vehicle_file), s.environment(), g);
+  } catch (const std::runtime_error& err) {
+    if (dynamic_cast<const FileError*>(&err)) throw;
+    doc.fail(e, "a place where the vehicle can stand on its gear", err.what());
+  }
+  s.controls.parking_brake = true;
+}
+
 void read_run(const XmlDocument& doc, const XmlElement& e, Scenario& s) {
   doc.allow_only(e, {"duration", "step", "output_interval"});
   s.duration_s = doc.child_number(e, "duration", Quantity::Time);
@@ -135,7 +180,8 @@ void read_run(const XmlDocument& doc, const XmlElement& e, Scenario& s) {
 
 Scenario read_scenario(const XmlDocument& doc) {
   const XmlElement& root = doc.root("scenario");
-  doc.allow_only(root, {"description", "vehicle", "earth", "environment", "initial_state", "trimmed_start", "run"});
+  doc.allow_only(root, {"description", "vehicle", "earth", "environment", "initial_state", "trimmed_start",
+                        "ground_start", "run"});
   Scenario s;
   s.name = doc.attribute(root, "name");
   const std::filesystem::path vehicle = doc.attribute(doc.child(root, "vehicle"), "file");
@@ -152,11 +198,14 @@ Scenario read_scenario(const XmlDocument& doc) {
   if (const XmlElement* env = doc.optional_child(root, "environment")) read_environment(doc, *env, s);
   const XmlElement* given = doc.optional_child(root, "initial_state");
   const XmlElement* trimmed = doc.optional_child(root, "trimmed_start");
-  if ((given != nullptr) == (trimmed != nullptr))
-    doc.fail(root, "exactly one of <initial_state> and <trimmed_start>", given ? "both" : "neither");
+  const XmlElement* ground = doc.optional_child(root, "ground_start");
+  const int starts = (given != nullptr) + (trimmed != nullptr) + (ground != nullptr);
+  if (starts != 1)
+    doc.fail(root, "exactly one of <initial_state>, <trimmed_start> and <ground_start>", starts ? "several" : "none");
   read_run(doc, doc.child(root, "run"), s);
   if (given) read_initial_state(doc, *given, s.initial);
   if (trimmed) solve_trimmed_start(doc, *trimmed, s);
+  if (ground) solve_ground_start(doc, *ground, s);
   return s;
 }
 
@@ -173,6 +222,7 @@ Environment Scenario::environment() const {
   env.earth = EarthModel::make(earth);
   env.atmosphere = Atmosphere(isa_offset_K);
   env.wind = WindProfile(wind_layers);
+  env.terrain = terrain;
   return env;
 }
 

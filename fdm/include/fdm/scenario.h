@@ -4,10 +4,12 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <string_view>
 
 #include "fdm/environment.h"
+#include "fdm/heightfield_terrain.h"
 #include "fdm/simulation.h"
 #include "fdm/trajectory.h"
 
@@ -19,6 +21,10 @@ struct Scenario {
   EarthKind earth = EarthKind::Wgs84Rotating;
   double isa_offset_K = 0.0;
   std::vector<WindProfile::Layer> wind_layers;
+  /// The ground: flat at a height (default 0), or the default airfield's heightfield, which the
+  /// renderer draws (fdm/heightfield_terrain.h).
+  std::shared_ptr<const Terrain> terrain = std::make_shared<const FlatTerrain>();
+  std::shared_ptr<const HeightfieldTerrain> heightfield;  // the same object when it is one
   InitialConditions initial;   // given, or solved from a <trimmed_start> when the file is read
   Controls controls;           // the cockpit's settings for the run: the trim's, or the defaults
   double duration_s = 0.0;
