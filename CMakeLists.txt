@@ -26,10 +26,10 @@ find_package(tinyxml2 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(fdm)
-add_subdirectory(app)
 if(FLIGHTSIM_BUILD_GUI)
-  add_subdirectory(gui)
+  add_subdirectory(gui)  # before app: flightsim links what of it exists
 endif()
+add_subdirectory(app)
 
 if(FLIGHTSIM_BUILD_TESTS)
   enable_testing()

@@ -4,5 +4,10 @@ target_include_directories(flightsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flightsim_cli PUBLIC fdm fdm_rt PRIVATE flightsim_options)
 target_compile_definitions(flightsim_cli PRIVATE FLIGHTSIM_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 
+if(TARGET flightsim_input)  # `flightsim input`: the joystick probe (gui/input)
+  target_link_libraries(flightsim_cli PRIVATE flightsim_input)
+  target_compile_definitions(flightsim_cli PRIVATE FLIGHTSIM_HAVE_INPUT)
+endif()
+
 add_executable(flightsim main.cpp)
 target_link_libraries(flightsim PRIVATE flightsim_cli flightsim_options)

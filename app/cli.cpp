@@ -14,6 +14,9 @@
 #include "cli_support.h"
 #include "csv.h"
 #include "trim_cli.h"
+#ifdef FLIGHTSIM_HAVE_INPUT
+#include "flightsim/input/probe.h"
+#endif
 #include "fdm/atmosphere.h"
 #include "fdm/file_error.h"
 #include "fdm/geodesy.h"
@@ -38,6 +41,8 @@ constexpr const char* kUsage =
     "  trim --aircraft NAME (--tas-mps V | --cas-mps V) (--climb-mps C | --throttle T) [options]\n"
     "                                      solve steady flight (any two of speed, climb, throttle;\n"
     "                                      see `flightsim trim --help`) and print key=value lines\n"
+    "  input [--watch] [--virtual]         list joysticks and game controllers with their GUIDs and\n"
+    "                                      mappings; --watch prints the mapped controls live\n"
     "  atmosphere [--geopotential] ALT_M...  US Standard Atmosphere 1976 at the given altitudes\n"
     "  geodetic LAT_DEG LON_DEG H_M        WGS-84 geodetic coordinates to ECEF\n"
     "  ecef X_M Y_M Z_M                    ECEF to WGS-84 geodetic coordinates\n"
@@ -225,6 +230,9 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
     if (cmd == "geodetic") return cmd_geodetic(args, out);
     if (cmd == "ecef") return cmd_ecef(args, out);
     if (cmd == "trim") return cmd_trim(args, out);
+#ifdef FLIGHTSIM_HAVE_INPUT
+    if (cmd == "input") return flightsim::input::probe_main(argc - 1, argv + 1);
+#endif
     throw UsageError{"unknown command '" + std::string(cmd) + "'"};
   } catch (const UsageError& e) {
     err << "flightsim: " << e.message << "\n\n" << kUsage;
