@@ -75,6 +75,7 @@ InstrumentData instrument_data(const Simulation& sim, const Controls& controls) 
   d.engine_power_W = r.engine_power_W;
   d.fuel_flow_kg_s = r.fuel_flow_kg_s;
   d.fuel_kg = sim.fuel_total_kg();
+  d.wheels_on_ground = r.wheels_on_ground;
   return d;
 }
 

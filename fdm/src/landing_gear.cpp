@@ -52,6 +52,11 @@ LandingGearLeg::LandingGearLeg(LandingGearParams p) : p_(std::move(p)) {
   if (!(p_.stick_speed_mps > 0.0) || !std::isfinite(p_.stick_speed_mps)) bad("the stick speed must be positive");
 }
 
+void LandingGearLeg::read(const FlightConditions& c, std::span<const double>, std::span<const double> d,
+                          ComponentReadings& readings) const {
+  if (evaluate(c, d).in_contact) ++readings.wheels_on_ground;
+}
+
 void LandingGearLeg::initialize(std::span<double>, std::span<double> d) const {
   std::fill(d.begin(), d.end(), 0.0);  // no anchor, not slipping
 }

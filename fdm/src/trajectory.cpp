@@ -1,5 +1,7 @@
 #include "fdm/trajectory.h"
 
+#include "fdm/instruments.h"
+
 #include <cmath>
 
 namespace fdm {
@@ -39,6 +41,13 @@ TrajectoryPoint sample(const Simulation& sim) {
   p.density_kg_m3 = c.air.density_kg_m3;
   p.speed_of_sound_mps = c.air.speed_of_sound_mps;
   p.gravitation_mps2 = sim.environment().earth.gravitation_ecef(s.pos_ecef_m).norm();
+  const InstrumentData d = instrument_data(sim);
+  p.cas_mps = d.indicated_airspeed_mps;
+  p.climb_mps = d.vertical_speed_mps;
+  p.engine_rpm = d.engine_rpm;
+  p.engine_power_W = d.engine_power_W;
+  p.fuel_kg = d.fuel_kg;
+  p.on_ground = d.wheels_on_ground > 0 ? 1.0 : 0.0;
   return p;
 }
 
@@ -46,7 +55,8 @@ std::array<double, kTrajectoryColumns.size()> as_array(const TrajectoryPoint& p)
   return {p.time_s, p.latitude_deg, p.longitude_deg, p.altitude_m, p.x_ecef_m, p.y_ecef_m, p.z_ecef_m,
           p.vn_mps, p.ve_mps, p.vd_mps, p.roll_deg, p.pitch_deg, p.heading_deg, p.p_dps, p.q_dps, p.r_dps,
           p.tas_mps, p.alpha_deg, p.beta_deg, p.mach, p.dynamic_pressure_Pa, p.density_kg_m3,
-          p.speed_of_sound_mps, p.gravitation_mps2};
+          p.speed_of_sound_mps, p.gravitation_mps2, p.cas_mps, p.climb_mps, p.engine_rpm, p.engine_power_W,
+          p.fuel_kg, p.on_ground};
 }
 
 }  // namespace fdm

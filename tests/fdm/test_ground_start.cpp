@@ -39,6 +39,8 @@ TEST(GroundStart, StandsOnTheRunwayAndStaysThere) {
   const fdm::TrajectoryPoint &a = points.front(), &b = points.back();
   const double moved_m = std::hypot(b.x_ecef_m - a.x_ecef_m, b.y_ecef_m - a.y_ecef_m, b.z_ecef_m - a.z_ecef_m);
   EXPECT_LT(moved_m, 0.01);
+  EXPECT_EQ(b.on_ground, 1.0);
+  EXPECT_EQ(b.engine_rpm, 0.0);  // not started
   EXPECT_LT(std::abs(b.vn_mps) + std::abs(b.ve_mps) + std::abs(b.vd_mps), 1e-3);
   // Wings nearly level, nose slightly up: the 172 sits on its nose wheel 2-3 deg nose up.
   EXPECT_LT(std::abs(b.roll_deg), 0.5);

@@ -185,7 +185,15 @@ TEST(TrimmedStart, AScenarioStartsTrimmedAndFliesOnHandsOff) {
     EXPECT_NEAR(p.altitude_m, first.altitude_m, 5.0) << "t = " << p.time_s;
     EXPECT_NEAR(p.tas_mps, first.tas_mps, 0.5) << "t = " << p.time_s;
     EXPECT_NEAR(p.heading_deg, first.heading_deg, 0.5) << "t = " << p.time_s;
+    // The cockpit columns: 100 KCAS as asked (the trim solved for it: 1e-6 m/s), engine at cruise
+    // rpm, in the air.
+    EXPECT_NEAR(p.cas_mps, 100.0 * kt_mps, 0.5) << "t = " << p.time_s;
+    EXPECT_GT(p.engine_rpm, 2000.0);
+    EXPECT_EQ(p.on_ground, 0.0);
   }
+  EXPECT_NEAR(first.cas_mps, 100.0 * kt_mps, 1e-6);
+  EXPECT_LT(points.back().fuel_kg, first.fuel_kg);  // two minutes of cruise burn about 0.5 kg
+  EXPECT_GT(points.back().fuel_kg, first.fuel_kg - 2.0);
 }
 
 std::string trimmed_scenario(const std::string& start) {

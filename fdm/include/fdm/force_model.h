@@ -26,6 +26,7 @@ struct ComponentReadings {
   double fuel_flow_kg_s = 0.0;
   double rotor_rpm = 0.0;
   int engines_running = 0;
+  int wheels_on_ground = 0;           // landing-gear legs in contact
 };
 
 class ForceModel {

@@ -30,6 +30,7 @@ struct InstrumentData {
   double engine_power_W = 0.0;
   double fuel_flow_kg_s = 0.0;
   double fuel_kg = 0.0;                 // in all tanks
+  int wheels_on_ground = 0;             // landing-gear legs in contact
   std::uint32_t warnings = kWarningNone;
 };
 

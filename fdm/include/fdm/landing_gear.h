@@ -106,6 +106,8 @@ class LandingGearLeg final : public ForceModel {
 
   /// The contact and its forces given the discrete states. Pure.
   GearContact evaluate(const FlightConditions& c, std::span<const double> discrete) const;
+  void read(const FlightConditions& c, std::span<const double> continuous, std::span<const double> discrete,
+            ComponentReadings& readings) const override;
 
  private:
   LandingGearParams p_;

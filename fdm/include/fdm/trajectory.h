@@ -17,14 +17,19 @@ struct TrajectoryPoint {
   double tas_mps, alpha_deg, beta_deg, mach;
   double dynamic_pressure_Pa, density_kg_m3, speed_of_sound_mps;
   double gravitation_mps2;                         // magnitude of the mass attraction
+  // What the cockpit shows (InstrumentData): zero for vehicles without the component.
+  double cas_mps, climb_mps;                       // calibrated airspeed; rate of climb, up positive
+  double engine_rpm, engine_power_W, fuel_kg;
+  double on_ground;                                // 1 while a wheel touches the ground, else 0
 };
 
 /// Column names, in the order of as_array().
-inline constexpr std::array<std::string_view, 24> kTrajectoryColumns{
+inline constexpr std::array<std::string_view, 30> kTrajectoryColumns{
     "time_s", "latitude_deg", "longitude_deg", "altitude_m", "x_ecef_m", "y_ecef_m", "z_ecef_m",
     "vn_mps", "ve_mps", "vd_mps", "roll_deg", "pitch_deg", "heading_deg", "p_dps", "q_dps", "r_dps",
     "tas_mps", "alpha_deg", "beta_deg", "mach", "dynamic_pressure_Pa", "density_kg_m3",
-    "speed_of_sound_mps", "gravitation_mps2"};
+    "speed_of_sound_mps", "gravitation_mps2", "cas_mps", "climb_mps", "engine_rpm", "engine_power_w",
+    "fuel_kg", "on_ground"};
 
 TrajectoryPoint sample(const Simulation& sim);
 std::array<double, kTrajectoryColumns.size()> as_array(const TrajectoryPoint& p);
