@@ -77,6 +77,9 @@ GearContact LandingGearLeg::evaluate(const FlightConditions& c, std::span<const 
   w.height_m = h - re.z();
   const TerrainSample ts = c.terrain->at(w);
   if (ts.surface == Surface::Water) return g;  // flotation is not the wheels' business
+  // Above the ground vertically is above its plane along the normal too (for any slope below
+  // 90 deg): no contact, and none of the work below (the common case in flight).
+  if (w.height_m > ts.elevation_m) return g;
   Eigen::Vector3d n = ts.normal_ned;
   const double nn = n.norm();
   n = (nn > 0.0 && std::isfinite(nn)) ? Eigen::Vector3d(n / nn) : Eigen::Vector3d(0, 0, -1);

@@ -74,6 +74,15 @@ MassProperties MassProperties::from_sums(double mass_kg, const Eigen::Vector3d& 
   if (principal.info() != Eigen::Success ||
       !(principal.eigenvalues().minCoeff() > 1e-10 * std::abs(p.inertia_kgm2.trace())))
     throw std::invalid_argument("the inertia tensor about the centre of mass is not positive definite");
+  return from_sums_unchecked(mass_kg, first_moment_kgm, inertia_kgm2);
+}
+
+MassProperties MassProperties::from_sums_unchecked(double mass_kg, const Eigen::Vector3d& first_moment_kgm,
+                                                   const Eigen::Matrix3d& inertia_kgm2) {
+  MassProperties p;
+  p.mass_kg = mass_kg;
+  p.first_moment_kgm = first_moment_kgm;
+  p.inertia_kgm2 = inertia_kgm2;
   const Eigen::Matrix<double, 6, 6> M = generalized_mass_matrix(p.mass_kg, p.first_moment_kgm, p.inertia_kgm2);
   const Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt(M);  // M is symmetric positive definite
   if (llt.info() != Eigen::Success)

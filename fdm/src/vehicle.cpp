@@ -22,6 +22,9 @@ Vehicle::Vehicle(std::string name, std::vector<MassElement> mass_elements,
       mass_(mass_with_fuel(initial_contents(tanks_))),
       force_models_(std::make_move_iterator(force_models.begin()), std::make_move_iterator(force_models.end())),
       limits_(limits) {
+  // Physical with the tanks empty and as loaded (mass_with_fuel does not check, for speed).
+  (void)dry_.properties();
+  (void)MassProperties::from_sums(mass_.mass_kg, mass_.first_moment_kgm, mass_.inertia_kgm2);
   for (const auto& m : force_models_) {
     slices_.push_back({continuous_count_, m->continuous_state_count(), discrete_count_, m->discrete_state_count()});
     continuous_count_ += m->continuous_state_count();
@@ -35,7 +38,9 @@ Vehicle::Vehicle(std::string name, std::vector<MassElement> mass_elements,
 MassProperties Vehicle::mass_with_fuel(std::span<const double> fuel_kg) const {
   MassSums sums = dry_;
   for (std::size_t i = 0; i < tanks_.size() && i < fuel_kg.size(); ++i) sums.add_point_mass(fuel_kg[i], tanks_[i].cm_body_m);
-  return sums.properties();
+  // The elements were checked when the vehicle was built; fuel only adds non-negative point
+  // masses, which keep the generalized mass matrix positive definite.
+  return sums.properties_unchecked();
 }
 
 MassSums Vehicle::sums_of(const std::vector<MassElement>& elements) {

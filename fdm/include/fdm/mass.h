@@ -41,6 +41,10 @@ struct MassProperties {
   /// allocation: the FDM calls it once per step while fuel burns.
   static MassProperties from_sums(double mass_kg, const Eigen::Vector3d& first_moment_kgm,
                                   const Eigen::Matrix3d& inertia_kgm2);
+  /// The same without the positive-definiteness check, for a distribution known to be physical
+  /// (a checked one with non-negative point masses added: fuel). Throws only if the inverse fails.
+  static MassProperties from_sums_unchecked(double mass_kg, const Eigen::Vector3d& first_moment_kgm,
+                                            const Eigen::Matrix3d& inertia_kgm2);
 };
 
 /// The running sums (2.210)-(2.212) over mass elements and point masses.
@@ -51,6 +55,9 @@ struct MassSums {
   void add(const MassElement& e);
   void add_point_mass(double mass_kg, const Eigen::Vector3d& cm_body_m);
   MassProperties properties() const { return MassProperties::from_sums(mass_kg, first_moment_kgm, inertia_kgm2); }
+  MassProperties properties_unchecked() const {
+    return MassProperties::from_sums_unchecked(mass_kg, first_moment_kgm, inertia_kgm2);
+  }
 };
 
 /// The generalized mass matrix M of spec (2.24).
