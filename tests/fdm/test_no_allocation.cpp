@@ -1,0 +1,57 @@
+// No allocation inside a step: the FDM thread's hot path must not touch the heap (a malloc can
+// take a lock and page-fault). A counting global operator new for this test program; counting is
+// switched on only around the steps under test.
+#include <atomic>
+#include <cstdlib>
+#include <memory>
+#include <new>
+
+#include <gtest/gtest.h>
+
+#include "fdm/scenario.h"
+#include "fdm/vehicle_reader.h"
+#include "support/refdata.h"
+
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+long allocations_in_steps(const std::string& scenario, int steps) {
+  const fdm::Scenario sc = fdm::load_scenario(std::string(FLIGHTSIM_DATA_DIR) + scenario);
+  fdm::Simulation sim(fdm::load_vehicle(sc.vehicle_file), sc.environment(), sc.initial, sc.step_s);
+  sim.step(sc.controls);  // warm: nothing lazily sized on the first step either, but be fair
+  g_allocations = 0;
+  g_counting = true;
+  for (int i = 0; i < steps; ++i) sim.step(sc.controls);
+  g_counting = false;
+  return g_allocations.load();
+}
+
+// The C172 in flight (engine, fuel burning and its mass update), on the ground (three gear legs,
+// friction anchors, the heightfield terrain) and the NASA brick.
+TEST(NoAllocation, C172InFlight) { EXPECT_EQ(allocations_in_steps("/scenarios/c172/cruise.xml", 500), 0); }
+TEST(NoAllocation, C172OnTheRunway) { EXPECT_EQ(allocations_in_steps("/scenarios/c172/runway.xml", 500), 0); }
+TEST(NoAllocation, NasaBrick) { EXPECT_EQ(allocations_in_steps("/scenarios/nasa/atmos_03.xml", 500), 0); }
+
+// The counter counts: a step that allocates would be seen.
+TEST(NoAllocation, TheCounterSeesAnAllocation) {
+  g_allocations = 0;
+  g_counting = true;
+  auto p = std::make_unique<double>(1.0);
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 1);
+  EXPECT_EQ(*p, 1.0);
+}
+
+}  // namespace
