@@ -13,6 +13,7 @@
 
 #include "cli_support.h"
 #include "csv.h"
+#include "render_cli.h"
 #include "trim_cli.h"
 #ifdef FLIGHTSIM_HAVE_INPUT
 #include "flightsim/input/probe.h"
@@ -41,6 +42,9 @@ constexpr const char* kUsage =
     "  trim --aircraft NAME (--tas-mps V | --cas-mps V) (--climb-mps C | --throttle T) [options]\n"
     "                                      solve steady flight (any two of speed, climb, throttle;\n"
     "                                      see `flightsim trim --help`) and print key=value lines\n"
+    "  render SCENARIO.xml [--at-time S] [--view cockpit|chase|orbit|tower] [--size WxH]\n"
+    "         [--time-of-day HH:MM] -o OUT.png\n"
+    "                                      render the scenario's state at a time offscreen (OSMesa)\n"
     "  input [--watch] [--virtual]         list joysticks and game controllers with their GUIDs and\n"
     "                                      mappings; --watch prints the mapped controls live\n"
     "  atmosphere [--geopotential] ALT_M...  US Standard Atmosphere 1976 at the given altitudes\n"
@@ -230,6 +234,7 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
     if (cmd == "geodetic") return cmd_geodetic(args, out);
     if (cmd == "ecef") return cmd_ecef(args, out);
     if (cmd == "trim") return cmd_trim(args, out);
+    if (cmd == "render") return cmd_render(argc - 1, argv + 1);
 #ifdef FLIGHTSIM_HAVE_INPUT
     if (cmd == "input") return flightsim::input::probe_main(argc - 1, argv + 1);
 #endif
