@@ -83,6 +83,12 @@ int verify(const Args& a, std::ostream& out, std::ostream& err) {
   const auto vehicle = fdm::record::check_vehicle_file(rec.header);
   if (vehicle != fdm::record::VehicleFileStatus::Matches)
     err << "flightsim: warning: vehicle file " << rec.header.vehicle_file << " is " << to_string(vehicle) << "\n";
+  const auto& h = rec.header;
+  if (!h.scenario_file.empty()) {
+    const auto scenario = fdm::record::check_file(h.scenario_file, {h.scenario_crc32, h.scenario_bytes});
+    if (scenario != fdm::record::VehicleFileStatus::Matches)
+      err << "flightsim: warning: scenario file " << h.scenario_file << " is " << to_string(scenario) << "\n";
+  }
   const auto r = fdm::record::resimulate(rec, fdm::record::load_simulation(rec.header),
                                          progress_to(err, rec.frames.size(), "verify"));
   if (r.divergence) {
@@ -117,6 +123,8 @@ int info(const Args& a, std::ostream& out, std::ostream& err) {
   out << "file       " << a.file.string() << " (" << rec.file_bytes << " bytes, format version " << fdm::record::kVersion << ")\n"
       << "aircraft   " << h.aircraft << "\n"
       << "vehicle    " << h.vehicle_file << " (" << to_string(fdm::record::check_vehicle_file(h)) << ")\n"
+      << "scenario   file " << (h.scenario_file.empty() ? "(none)" : h.scenario_file) << " ("
+      << to_string(fdm::record::check_file(h.scenario_file, {h.scenario_crc32, h.scenario_bytes})) << ")\n"
       << "scenario   " << (h.scenario.empty() ? "(none)" : h.scenario) << "\n"
       << "recorded   " << fdm::record::utc_time(rec, 0.0) << "\n"
       << "duration   " << rec.duration_s() << " s, " << rec.frames.size() << " frames, step " << h.step_s << " s ("
@@ -201,7 +209,7 @@ fdm::Simulation run_offline(const fdm::Scenario& sc, std::shared_ptr<const fdm::
                             fdm::record::RecordingWriter& w, const fdm::record::RecordingHeader& h,
                             const fdm::SampleSink& samples) {
   fdm::Simulation sim(std::move(vehicle), sc.environment(), sc.initial, sc.step_s);
-  const fdm::Controls inputs;
+  const fdm::Controls inputs = sc.controls;  // the trim's, or the defaults (as run holds them)
   w.add(fdm::rt::StepRecord{0, 0, inputs, fdm::rt::to_plain(sim.state())});
   if (samples) samples(fdm::sample(sim));
   const std::uint64_t n = sc.step_count(), every = sc.steps_per_output();
@@ -235,6 +243,7 @@ RecordedRun run_realtime(const fdm::Scenario& sc, std::shared_ptr<const fdm::Veh
   fdm::Simulation start(vehicle, sc.environment(), sc.initial, sc.step_s);
   if (samples) samples(fdm::sample(start));
   fdm::rt::Runtime rt(std::move(start), cfg);
+  rt.set_inputs(sc.controls);
   fdm::record::RecorderOptions ro;
   ro.log = [&err](std::string_view line) { err << line << "\n"; };
   fdm::record::Recorder rec(rt, h, std::make_unique<fdm::record::FileSink>(file), ro);

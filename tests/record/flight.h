@@ -66,7 +66,9 @@ inline std::vector<fdm::rt::StreamRecord> fly(std::shared_ptr<const fdm::Vehicle
   std::uint64_t serial = 0;  // FDM thread only (the hook)
   std::vector<fdm::rt::StreamRecord> out;  // FDM thread only (the hook), read after join
   auto next = script.begin();
+  std::uint64_t sleeps = 0;
   FakeClock clock(0, [&](std::int64_t wake) {
+    if (++sleeps > 100 * end_serial + 1000) rt->send(fdm::rt::Command::shutdown());  // stuck: end, and fail
     while (auto r = rt->next_record()) {  // drained on the FDM thread: the test needs no second thread
       if (const auto* s = std::get_if<fdm::rt::StepRecord>(&*r)) serial = s->serial;
       out.push_back(*r);

@@ -105,6 +105,8 @@ void put_header(ByteWriter& w, const RecordingHeader& h) {
   w.u64(h.vehicle_bytes);
   w.str(h.scenario);
   w.str(h.scenario_file);
+  w.u32(h.scenario_crc32);
+  w.u64(h.scenario_bytes);
   w.u8(static_cast<std::uint8_t>(h.earth));
   w.f64(h.isa_offset_K);
   w.u32(static_cast<std::uint32_t>(h.wind.size()));
@@ -125,6 +127,8 @@ RecordingHeader get_header(ByteReader& r) {
   h.vehicle_bytes = r.u64();
   h.scenario = r.str();
   h.scenario_file = r.str();
+  h.scenario_crc32 = r.u32();
+  h.scenario_bytes = r.u64();
   h.earth = static_cast<EarthKind>(r.below(4, "earth model"));
   h.isa_offset_K = r.finite_f64("ISA offset");
   const std::uint32_t layers = r.u32();

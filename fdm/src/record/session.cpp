@@ -29,6 +29,10 @@ RecordingHeader header_for(const Scenario& sc, const std::filesystem::path& scen
   }
   h.scenario = sc.name;
   h.scenario_file = scenario_file.string();
+  if (const auto sum = checksum_file(scenario_file)) {
+    h.scenario_crc32 = sum->crc32;
+    h.scenario_bytes = sum->bytes;
+  }
   h.earth = sc.earth;
   h.isa_offset_K = sc.isa_offset_K;
   h.wind = sc.wind_layers;
@@ -42,11 +46,15 @@ RecordingHeader header_for(const Scenario& sc, const std::filesystem::path& scen
   return h;
 }
 
-VehicleFileStatus check_vehicle_file(const RecordingHeader& h) {
-  const auto sum = checksum_file(h.vehicle_file);
+VehicleFileStatus check_file(const std::filesystem::path& file, const FileChecksum& recorded) {
+  const auto sum = checksum_file(file);
   if (!sum) return VehicleFileStatus::Missing;
-  return sum->crc32 == h.vehicle_crc32 && sum->bytes == h.vehicle_bytes ? VehicleFileStatus::Matches
-                                                                         : VehicleFileStatus::Changed;
+  return sum->crc32 == recorded.crc32 && sum->bytes == recorded.bytes ? VehicleFileStatus::Matches
+                                                                       : VehicleFileStatus::Changed;
+}
+
+VehicleFileStatus check_vehicle_file(const RecordingHeader& h) {
+  return check_file(h.vehicle_file, {h.vehicle_crc32, h.vehicle_bytes});
 }
 
 const char* to_string(VehicleFileStatus s) {
@@ -59,7 +67,8 @@ const char* to_string(VehicleFileStatus s) {
 }
 
 Environment environment_of(const RecordingHeader& h) {
-  Scenario sc;  // the scenario's own rules for building the environment
+  // The terrain (a heightfield) is the scenario file's; the rest is in the header.
+  Scenario sc = h.scenario_file.empty() ? Scenario{} : load_scenario(h.scenario_file);
   sc.earth = h.earth;
   sc.isa_offset_K = h.isa_offset_K;
   sc.wind_layers = h.wind;

@@ -30,9 +30,11 @@ struct RecordingHeader {
   std::uint64_t vehicle_bytes = 0;
   std::string scenario;               // name (may be empty: a free flight)
   std::string scenario_file;
+  std::uint32_t scenario_crc32 = 0;   // of the scenario file's bytes (its terrain is not in the header)
+  std::uint64_t scenario_bytes = 0;
   EarthKind earth = EarthKind::Wgs84Rotating;
   double isa_offset_K = 0.0;
-  std::vector<WindProfile::Layer> wind;  // flat terrain is assumed (the only terrain so far)
+  std::vector<WindProfile::Layer> wind;  // the terrain is the scenario file's (session.h)
   rt::PlainInitialConditions initial;
   double step_s = 0.01;               // integration step
   double frame_s = 0.01;              // wall period of one cycle of the FDM thread

@@ -27,9 +27,12 @@ RecordingHeader header_for(const Scenario& sc, const std::filesystem::path& scen
 /// Whether the header's vehicle file is there and unchanged since the recording.
 enum class VehicleFileStatus { Matches, Changed, Missing };
 VehicleFileStatus check_vehicle_file(const RecordingHeader& h);
+VehicleFileStatus check_file(const std::filesystem::path& file, const FileChecksum& recorded);
 const char* to_string(VehicleFileStatus s);
 
 /// The environment and the simulation, at its initial conditions, that the header describes.
+/// The terrain comes from the header's scenario file (FileError if it cannot be read), flat
+/// without one.
 Environment environment_of(const RecordingHeader& h);
 Simulation simulation_of(const RecordingHeader& h, std::shared_ptr<const Vehicle> vehicle);
 /// Loads the header's vehicle file (FileError if it cannot be read) and builds the simulation.
