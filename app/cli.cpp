@@ -179,7 +179,7 @@ fdm::Simulation run_realtime(const fdm::Scenario& sc, std::shared_ptr<const fdm:
 int run_file(const std::filesystem::path& scenario_file, const std::optional<std::filesystem::path>& csv_file,
              bool realtime, std::ostream& out) {
   const fdm::Scenario sc = fdm::load_scenario(scenario_file);
-  auto vehicle = fdm::load_vehicle(sc.vehicle_file);
+  auto vehicle = fdm::load_scenario_vehicle(sc);
   TrajectoryFile file(csv_file);
   const auto t0 = std::chrono::steady_clock::now();
   const fdm::Simulation sim = realtime ? run_realtime(sc, vehicle, file, out)

@@ -8,6 +8,7 @@
 #include "fdm/piston_engine.h"
 #include "fdm/trim.h"
 #include "fdm/vehicle_reader.h"
+#include "scenario_events_reader.h"
 #include "xml_document.h"
 
 namespace fdm {
@@ -129,7 +130,7 @@ TrimTarget read_trim_target(const XmlDocument& doc, const XmlElement& e, const E
 void solve_trimmed_start(const XmlDocument& doc, const XmlElement& e, Scenario& s) {
   const Environment env = s.environment();
   const TrimTarget target = read_trim_target(doc, e, env);
-  const auto vehicle = load_vehicle(s.vehicle_file);
+  const auto vehicle = load_scenario_vehicle(s);
   const TrimResult r = trim(*vehicle, env, target);
   if (!r.converged) doc.fail(e, "a steady flight that " + vehicle->name() + " can fly", r.failure);
   s.initial = r.initial;
@@ -154,7 +155,7 @@ void solve_ground_start(const XmlDocument& doc, const XmlElement& e, Scenario& s
     g.heading_rad = doc.optional_child_number(e, "heading", Quantity::Angle).value_or(0.0);
   }
   try {
-    s.initial = ground_start(load_vehicle(s.vehicle_file), s.environment(), g);
+    s.initial = ground_start(load_scenario_vehicle(s), s.environment(), g);
   } catch (const std::runtime_error& err) {
     if (dynamic_cast<const FileError*>(&err)) throw;
     doc.fail(e, "a place where the vehicle can stand on its gear", err.what());
@@ -181,7 +182,7 @@ void read_run(const XmlDocument& doc, const XmlElement& e, Scenario& s) {
 Scenario read_scenario(const XmlDocument& doc) {
   const XmlElement& root = doc.root("scenario");
   doc.allow_only(root, {"description", "vehicle", "earth", "environment", "initial_state", "trimmed_start",
-                        "ground_start", "run"});
+                        "ground_start", "events", "loading", "run"});
   Scenario s;
   s.name = doc.attribute(root, "name");
   const std::filesystem::path vehicle = doc.attribute(doc.child(root, "vehicle"), "file");
@@ -203,9 +204,16 @@ Scenario read_scenario(const XmlDocument& doc) {
   if (starts != 1)
     doc.fail(root, "exactly one of <initial_state>, <trimmed_start> and <ground_start>", starts ? "several" : "none");
   read_run(doc, doc.child(root, "run"), s);
+  if (const XmlElement* load = doc.optional_child(root, "loading")) {
+    doc.allow_only(*load, {"total_mass"});
+    s.total_mass_kg = doc.child_number(*load, "total_mass", Quantity::Mass);
+    if (!(*s.total_mass_kg > 0.0 && *s.total_mass_kg < 1e9))
+      doc.fail(doc.child(*load, "total_mass"), "a positive mass below 1e9 kg", format_number(*s.total_mass_kg) + " kg");
+  }
   if (given) read_initial_state(doc, *given, s.initial);
   if (trimmed) solve_trimmed_start(doc, *trimmed, s);
   if (ground) solve_ground_start(doc, *ground, s);
+  if (const XmlElement* ev = doc.optional_child(root, "events")) s.events = read_events(doc, *ev);
   return s;
 }
 
@@ -226,6 +234,18 @@ Environment Scenario::environment() const {
   return env;
 }
 
+std::shared_ptr<const Vehicle> load_scenario_vehicle(const Scenario& s) {
+  auto v = load_vehicle(s.vehicle_file);
+  if (!s.total_mass_kg) return v;
+  try {
+    return std::make_shared<const Vehicle>(v->with_total_mass(*s.total_mass_kg));
+  } catch (const std::invalid_argument& e) {
+    throw FileError(s.vehicle_file, 0, "mass_properties",
+                    "a loading (" + format_number(*s.total_mass_kg) + " kg) that leaves the mass distribution physical",
+                    e.what());
+  }
+}
+
 Scenario load_scenario(const std::filesystem::path& file) { return read_scenario(XmlDocument(file)); }
 
 Scenario parse_scenario(std::string_view xml, const std::filesystem::path& name) {
@@ -236,8 +256,9 @@ Simulation run_scenario(const Scenario& s, std::shared_ptr<const Vehicle> vehicl
   Simulation sim(std::move(vehicle), s.environment(), s.initial, s.step_s);
   const std::uint64_t n = s.step_count(), every = s.steps_per_output();
   if (out) out(sample(sim));
+  ScenarioPilot pilot(s.events, s.controls);
   for (std::uint64_t i = 1; i <= n; ++i) {
-    sim.step(s.controls);
+    sim.step(s.events.empty() ? s.controls : pilot.next(sim));
     if (out && i % every == 0) out(sample(sim));
   }
   return sim;

@@ -56,6 +56,7 @@ constexpr UnitEntry kUnits[] = {
     {Quantity::Velocity, "kt", kt_mps, 0.0},
     {Quantity::Acceleration, "m/s2", 1.0, 0.0},
     {Quantity::Acceleration, "ft/s2", ft_m, 0.0},
+    {Quantity::Acceleration, "kt/s", kt_mps, 0.0},
     {Quantity::Angle, "rad", 1.0, 0.0},
     {Quantity::Angle, "deg", deg_rad, 0.0},
     {Quantity::AngularRate, "rad/s", 1.0, 0.0},

@@ -5,11 +5,13 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
 #include "fdm/environment.h"
 #include "fdm/heightfield_terrain.h"
+#include "fdm/scenario_pilot.h"
 #include "fdm/simulation.h"
 #include "fdm/trajectory.h"
 
@@ -27,6 +29,8 @@ struct Scenario {
   std::shared_ptr<const HeightfieldTerrain> heightfield;  // the same object when it is one
   InitialConditions initial;   // given, or solved from a <trimmed_start> when the file is read
   Controls controls;           // the cockpit's settings for the run: the trim's, or the defaults
+  std::vector<ScenarioEvent> events;  // what the scenario's pilot does (scenario_pilot.h)
+  std::optional<double> total_mass_kg;  // <loading>: the vehicle loaded to this mass (at its CG)
   double duration_s = 0.0;
   double step_s = 0.0;
   double output_interval_s = 0.0;
@@ -37,6 +41,8 @@ struct Scenario {
 };
 
 Scenario load_scenario(const std::filesystem::path& file);
+/// The scenario's vehicle, loaded as the scenario says (<loading>).
+std::shared_ptr<const Vehicle> load_scenario_vehicle(const Scenario& s);
 Scenario parse_scenario(std::string_view xml, const std::filesystem::path& name);
 
 /// Runs a scenario as fast as possible on the calling thread, calling `out` at t = 0 and then
