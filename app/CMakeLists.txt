@@ -1,7 +1,7 @@
 # The flightsim command. Until the desktop window exists it offers the headless commands only.
-add_library(flightsim_cli STATIC cli.cpp cli_support.cpp csv.cpp render_cli.cpp trim_cli.cpp)
+add_library(flightsim_cli STATIC cli.cpp cli_support.cpp csv.cpp record_cli.cpp render_cli.cpp trim_cli.cpp)
 target_include_directories(flightsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(flightsim_cli PUBLIC fdm fdm_rt PRIVATE flightsim_options)
+target_link_libraries(flightsim_cli PUBLIC fdm fdm_rt fdm_record PRIVATE flightsim_options)
 target_compile_definitions(flightsim_cli PRIVATE FLIGHTSIM_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 
 if(TARGET flightsim_input)  # `flightsim input`: the joystick probe (gui/input)

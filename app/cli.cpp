@@ -13,6 +13,7 @@
 
 #include "cli_support.h"
 #include "csv.h"
+#include "record_cli.h"
 #include "render_cli.h"
 #include "trim_cli.h"
 #ifdef FLIGHTSIM_HAVE_INPUT
@@ -34,7 +35,7 @@ constexpr const char* kUsage =
     "usage: flightsim <command> [arguments]\n"
     "\n"
     "commands:\n"
-    "  run SCENARIO.xml [--out FILE.csv] [--realtime]\n"
+    "  run SCENARIO.xml [--out FILE.csv] [--realtime] [--record FILE.flrec]\n"
     "                                      run a scenario as fast as possible (or paced in real time\n"
     "                                      on the FDM thread), write its trajectory (CSV, one row per\n"
     "                                      output interval) and print a summary\n"
@@ -176,26 +177,40 @@ fdm::Simulation run_realtime(const fdm::Scenario& sc, std::shared_ptr<const fdm:
   return rt.simulation();
 }
 
-int run_file(const std::filesystem::path& scenario_file, const std::optional<std::filesystem::path>& csv_file,
-             bool realtime, std::ostream& out) {
-  const fdm::Scenario sc = fdm::load_scenario(scenario_file);
+struct RunRequest {
+  std::filesystem::path scenario;
+  std::optional<std::filesystem::path> csv, record;
+  bool realtime = false;
+};
+
+int run_file(const RunRequest& q, std::ostream& out, std::ostream& err) {
+  const fdm::Scenario sc = fdm::load_scenario(q.scenario);
   auto vehicle = fdm::load_scenario_vehicle(sc);
-  TrajectoryFile file(csv_file);
+  TrajectoryFile file(q.csv);
+  const auto write = [&](const fdm::TrajectoryPoint& p) { file.write(p); };
   const auto t0 = std::chrono::steady_clock::now();
-  const fdm::Simulation sim = realtime ? run_realtime(sc, vehicle, file, out)
-                                       : fdm::run_scenario(sc, vehicle, [&](const fdm::TrajectoryPoint& p) { file.write(p); });
+  std::optional<RecordedRun> rec;
+  if (q.record) rec.emplace(run_recorded(sc, q.scenario, vehicle, *q.record, q.realtime, write, out, err));
+  const fdm::Simulation sim = rec ? rec->sim : q.realtime ? run_realtime(sc, vehicle, file, out) : fdm::run_scenario(sc, vehicle, write);
+  if (rec && q.realtime) print_telemetry(rec->telemetry, out);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   file.commit();
   print_summary(sc, sim, wall_s, out);
-  return 0;
+  if (rec)
+    out << "recording  " << q.record->string() << ", " << rec->bytes << " bytes" << (rec->recorded ? "" : " (INCOMPLETE)")
+        << "\n";
+  return rec && !rec->recorded ? 1 : 0;
 }
 
-int cmd_run(const std::vector<std::string_view>& args, std::ostream& out) {
-  std::optional<std::filesystem::path> scenario, csv;
+int cmd_run(const std::vector<std::string_view>& args, std::ostream& out, std::ostream& err) {
+  std::optional<std::filesystem::path> scenario, csv, record;
   bool realtime = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--realtime") {
       realtime = true;
+    } else if (args[i] == "--record") {
+      if (i + 1 >= args.size()) throw UsageError{"run: --record needs a file name"};
+      record = std::string(args[++i]);
     } else if (args[i] == "--out") {
       if (i + 1 >= args.size()) throw UsageError{"run: --out needs a file name"};
       csv = std::string(args[++i]);
@@ -208,14 +223,14 @@ int cmd_run(const std::vector<std::string_view>& args, std::ostream& out) {
     }
   }
   if (!scenario) throw UsageError{"run: expected a scenario file"};
-  return run_file(*scenario, csv, realtime, out);
+  return run_file({*scenario, csv, record, realtime}, out, err);
 }
 
-int cmd_demo(const std::vector<std::string_view>& args, std::ostream& out) {
+int cmd_demo(const std::vector<std::string_view>& args, std::ostream& out, std::ostream& err) {
   if (!args.empty()) throw UsageError{"demo: takes no arguments"};
   const std::filesystem::path file = std::filesystem::path(FLIGHTSIM_DATA_DIR) / "scenarios" / "demo.xml";
   out << "demo flight: " << file.string() << "\n";
-  return run_file(file, std::nullopt, false, out);
+  return run_file({file, std::nullopt, std::nullopt, false}, out, err);
 }
 
 }  // namespace
@@ -226,10 +241,10 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
     if (args.empty()) throw UsageError{"expected a command"};
     const std::string_view cmd = args.front();
     args.erase(args.begin());
-    if (cmd == "-h" || cmd == "--help") return out << kUsage, 0;
+    if (cmd == "-h" || cmd == "--help") return out << kUsage << "\nrecordings:\n" << kRecordUsage, 0;
     if (cmd == "--version") return out << "flightsim " << FLIGHTSIM_VERSION << "\n", 0;
-    if (cmd == "run") return cmd_run(args, out);
-    if (cmd == "demo") return cmd_demo(args, out);
+    if (cmd == "run") return cmd_run(args, out, err);
+    if (cmd == "demo") return cmd_demo(args, out, err);
     if (cmd == "atmosphere") return cmd_atmosphere(args, out);
     if (cmd == "geodetic") return cmd_geodetic(args, out);
     if (cmd == "ecef") return cmd_ecef(args, out);
@@ -238,6 +253,7 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
 #ifdef FLIGHTSIM_HAVE_INPUT
     if (cmd == "input") return flightsim::input::probe_main(argc - 1, argv + 1);
 #endif
+    if (auto code = record_command(cmd, args, out, err)) return *code;
     throw UsageError{"unknown command '" + std::string(cmd) + "'"};
   } catch (const UsageError& e) {
     err << "flightsim: " << e.message << "\n\n" << kUsage;

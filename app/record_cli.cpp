@@ -209,12 +209,16 @@ fdm::Simulation run_offline(const fdm::Scenario& sc, std::shared_ptr<const fdm::
                             fdm::record::RecordingWriter& w, const fdm::record::RecordingHeader& h,
                             const fdm::SampleSink& samples) {
   fdm::Simulation sim(std::move(vehicle), sc.environment(), sc.initial, sc.step_s);
-  const fdm::Controls inputs = sc.controls;  // the trim's, or the defaults (as run holds them)
+  // The scenario's pilot, as run_scenario flies it: the trim's controls, or the events' (and the
+  // recording holds every step's inputs, so verify needs no pilot).
+  fdm::ScenarioPilot pilot(sc.events, sc.controls);
+  fdm::Controls inputs = sc.controls;
   w.add(fdm::rt::StepRecord{0, 0, inputs, fdm::rt::to_plain(sim.state())});
   if (samples) samples(fdm::sample(sim));
   const std::uint64_t n = sc.step_count(), every = sc.steps_per_output();
   for (std::uint64_t i = 1; i <= n; ++i) {
     fdm::rt::Fault fault;
+    if (!sc.events.empty()) inputs = pilot.next(sim);
     if (!fdm::rt::integrate_step(sim, inputs, {}, h.limits, fault)) {
       w.add(fdm::rt::FaultRecord{i - 1, fault});
       w.seal();

@@ -4,7 +4,11 @@
 #    input that ever crashed a reader). Under the asan preset these run with ASan + UBSan.
 #  - FLIGHTSIM_FUZZ=ON (clang only): the libFuzzer programs fuzz_<target>, with fdm itself
 #    instrumented for coverage, ASan and UBSan.
-set(FLIGHTSIM_FUZZ_TARGETS vehicle scenario)
+set(FLIGHTSIM_FUZZ_TARGETS vehicle scenario recording)
+# The library each target exercises (fdm_record carries fdm).
+set(_fuzz_lib_vehicle fdm)
+set(_fuzz_lib_scenario fdm)
+set(_fuzz_lib_recording fdm_record)
 
 if(FLIGHTSIM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -15,11 +19,15 @@ if(FLIGHTSIM_FUZZ)
   target_compile_options(fdm PRIVATE -fsanitize=fuzzer-no-link,${_fuzz_san} -fno-omit-frame-pointer
                          -fno-sanitize-recover=all)
   target_link_options(fdm INTERFACE -fsanitize=${_fuzz_san})
+  foreach(lib fdm_rt fdm_record)
+    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link,${_fuzz_san} -fno-omit-frame-pointer
+                           -fno-sanitize-recover=all)
+  endforeach()
 endif()
 
 foreach(t IN LISTS FLIGHTSIM_FUZZ_TARGETS)
   add_executable(replay_${t} fuzz_${t}.cpp replay_main.cpp)
-  target_link_libraries(replay_${t} PRIVATE fdm flightsim_options)
+  target_link_libraries(replay_${t} PRIVATE ${_fuzz_lib_${t}} flightsim_options)
   add_test(NAME fuzz_replay_${t} COMMAND replay_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
   set_tests_properties(fuzz_replay_${t} PROPERTIES LABELS "fuzz" TIMEOUT 300)
 
@@ -29,7 +37,7 @@ foreach(t IN LISTS FLIGHTSIM_FUZZ_TARGETS)
     target_link_options(replay_${t} PRIVATE -fsanitize=${_fuzz_san})
 
     add_executable(fuzz_${t} fuzz_${t}.cpp)
-    target_link_libraries(fuzz_${t} PRIVATE fdm flightsim_options)
+    target_link_libraries(fuzz_${t} PRIVATE ${_fuzz_lib_${t}} flightsim_options)
     target_compile_options(fuzz_${t} PRIVATE -fsanitize=fuzzer,${_fuzz_san} -fno-omit-frame-pointer
                            -fno-sanitize-recover=all)
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer,${_fuzz_san})

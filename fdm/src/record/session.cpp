@@ -79,6 +79,16 @@ Simulation simulation_of(const RecordingHeader& h, std::shared_ptr<const Vehicle
   return Simulation(std::move(vehicle), environment_of(h), rt::from_plain(h.initial), h.step_s);
 }
 
-Simulation load_simulation(const RecordingHeader& h) { return simulation_of(h, load_vehicle(h.vehicle_file)); }
+// With a scenario file (checked by CRC), the vehicle is loaded as the scenario loads it (its
+// <loading>), and the start's in-flight components and trimmed shaft speeds, which the header's
+// initial conditions (version 1) do not carry, are the scenario's.
+Simulation load_simulation(const RecordingHeader& h) {
+  if (h.scenario_file.empty()) return simulation_of(h, load_vehicle(h.vehicle_file));
+  const Scenario sc = load_scenario(h.scenario_file);
+  InitialConditions ic = rt::from_plain(h.initial);
+  ic.in_flight = sc.initial.in_flight;
+  ic.component_states = sc.initial.component_states;
+  return Simulation(load_scenario_vehicle(sc), environment_of(h), ic, h.step_s);
+}
 
 }  // namespace fdm::record
