@@ -474,6 +474,38 @@ TEST(Runtime, FreezesHoldPositionOrAttitudeWhileTimeGoesOn) {
   rt.stop();
 }
 
+// Fuel freeze: the C172 burns fuel in cruise; frozen, its tanks keep their contents exactly while
+// time goes on; thawed, it burns again.
+TEST(Runtime, FuelFreezeHoldsTheTanks) {
+  const fdm::Scenario sc = fdm::load_scenario(std::string(FLIGHTSIM_DATA_DIR) + "/scenarios/c172/cruise.xml");
+  Runtime rt(fdm::Simulation(fdm::load_scenario_vehicle(sc), sc.environment(), sc.initial, sc.step_s), config());
+  rt.set_inputs(sc.controls);
+  rt.start();
+  const auto a = wait_for_step(rt, 3);
+  ASSERT_TRUE(a);
+  const auto b = wait_for_step(rt, a->step + 20);
+  ASSERT_TRUE(b);
+  ASSERT_LT(b->instruments.fuel_kg, a->instruments.fuel_kg);  // it burns
+
+  fdm::rt::Freezes fuel;
+  fuel.fuel = true;
+  ASSERT_TRUE(rt.send(Command::set_freezes(fuel)));
+  const auto f0 = wait_for(rt, [](const Snapshot& s) { return s.freezes.fuel; });
+  ASSERT_TRUE(f0);
+  const auto f1 = wait_for_step(rt, f0->step + 20);
+  ASSERT_TRUE(f1);
+  EXPECT_EQ(f1->instruments.fuel_kg, f0->instruments.fuel_kg);
+  EXPECT_GT(f1->time_s, f0->time_s);
+
+  ASSERT_TRUE(rt.send(Command::set_freezes(fdm::rt::Freezes{})));
+  const auto h0 = wait_for(rt, [](const Snapshot& s) { return !s.freezes.fuel; });
+  ASSERT_TRUE(h0);
+  const auto h1 = wait_for_step(rt, h0->step + 20);
+  ASSERT_TRUE(h1);
+  EXPECT_LT(h1->instruments.fuel_kg, h0->instruments.fuel_kg);
+  rt.stop();
+}
+
 TEST(Runtime, ChangeOfAircraftSwitchesTheVehicleInTheCurrentState) {
   Runtime rt(simulation(vehicle("first", 2.0)), config());
   rt.start();

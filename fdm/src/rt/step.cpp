@@ -49,6 +49,7 @@ bool integrate_step(Simulation& sim, const Controls& inputs, const Freezes& free
                     Fault& fault) {
   const RigidBodyState before = sim.state();
   const std::uint64_t before_step = sim.step_count();
+  sim.set_fuel_frozen(freezes.fuel);  // the tanks keep their contents while the freeze holds
   sim.step(inputs);
   Fault f;
   if (find_fault(sim.state(), limits, f)) {

@@ -51,7 +51,7 @@ inline constexpr std::size_t kRecentEvents = 8;
 struct Freezes {
   bool position = false;
   bool attitude = false;
-  bool fuel = false;  // takes effect once vehicles carry fuel (C172 issue)
+  bool fuel = false;      // the tanks keep their contents
 };
 
 struct Snapshot {
