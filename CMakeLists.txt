@@ -9,6 +9,9 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 option(FLIGHTSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FLIGHTSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(FLIGHTSIM_BUILD_GUI "Build the scene (OSG), input (SDL2) and desktop (Qt) parts" ON)
+# The OSG scene and its renderer are single-threaded: the tsan preset leaves them out (they are the
+# heaviest part of the build, and llvmpipe's own threads are not instrumented anyway).
+option(FLIGHTSIM_BUILD_SCENE "Build the OSG scene and the offscreen renderer (with FLIGHTSIM_BUILD_GUI)" ON)
 option(FLIGHTSIM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 set(FLIGHTSIM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address;undefined or thread")
 set(FLIGHTSIM_REFDATA_DIR "${CMAKE_SOURCE_DIR}/../shared/refdata" CACHE PATH
