@@ -167,8 +167,10 @@ TEST(Player, FeedsASnapshotChannelThatReadersOnOtherThreadsCannotTear) {
       const fdm::rt::Snapshot s = source.snapshot();
       if (s.sequence < last) ++backwards;
       last = s.sequence;
+      // (k / 200) * 200 is k only to rounding (3 / 200 * 200 = 3.0000000000000004): a torn
+      // snapshot mixes two frames' words and is off by far more.
       const double k = s.controls.throttle * 200.0;
-      if (k != std::round(k) || s.time_s < 0.0) ++torn;
+      if (std::abs(k - std::round(k)) > 1e-9 || s.time_s < 0.0) ++torn;
     }
   });
   p.play();
