@@ -46,7 +46,7 @@ void Simulation::reposition(const InitialConditions& ic) {
   ic_ = ic;
   state_ = initial_state(ic_, env_);
   Vehicle::ComponentStart start = vehicle_->component_start(ic_.in_flight);
-  state_.components = ic_.component_states ? *ic_.component_states : start.continuous;
+  state_.components = ic_.component_states.size() > 0 ? ic_.component_states : start.continuous;
   if (state_.components.size() != start.continuous.size())
     throw std::invalid_argument("simulation: the initial conditions have " + std::to_string(state_.components.size()) +
                                 " component states, the vehicle " + std::to_string(start.continuous.size()));

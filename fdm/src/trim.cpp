@@ -108,7 +108,7 @@ class TrimProblem {
     const Eigen::VectorXd p = physical(x);
     const InitialConditions ic = initial_conditions(p);
     RigidBodyState s = initial_state(ic, env_);
-    s.components = *ic.component_states;
+    s.components = ic.component_states;
     const Controls c = controls(p);
     const RigidBodyDerivative d = vehicle_derivative(vehicle_, env_, s, c, start_.discrete);
 

@@ -27,7 +27,7 @@ struct InitialConditions {
   /// The components start as in steady flight (engines running: ForceModel::initialize_in_flight)
   /// rather than at rest; a trimmed start also gives their continuous states (shaft speeds).
   bool in_flight = false;
-  std::optional<ComponentStates> component_states;
+  ComponentStates component_states;  // empty: the vehicle's own start values
 };
 
 /// The rigid-body state that the initial conditions describe (without the component states).
