@@ -7,6 +7,12 @@ if(FLIGHTSIM_SANITIZE)
   target_compile_options(flightsim_options INTERFACE -fsanitize=${_san} -fno-omit-frame-pointer
                          -fno-sanitize-recover=all)
   target_link_options(flightsim_options INTERFACE -fsanitize=${_san})
+  # GCC's -Wmaybe-uninitialized gives false positives on instrumented code (the sanitizers'
+  # checks split the paths it analyses; seen here on std::optional<Eigen::Matrix> and std::regex).
+  # The release build keeps the warning as an error, so real cases are still caught there.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(flightsim_options INTERFACE -Wno-maybe-uninitialized)
+  endif()
 endif()
 
 # GCC 12's -Wrestrict fires on std::string operator+ with a literal at -O2/-O3 inside libstdc++
