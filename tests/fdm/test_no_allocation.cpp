@@ -17,6 +17,12 @@ std::atomic<bool> g_counting{false};
 std::atomic<long> g_allocations{0};
 }  // namespace
 
+// The sanitizers bring their own allocator (and GCC then sees our free() of its new as a
+// mismatch): the count is taken in the builds without them.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define FLIGHTSIM_COUNTING_NEW 0
+#else
+#define FLIGHTSIM_COUNTING_NEW 1
 void* operator new(std::size_t n) {
   if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
@@ -24,6 +30,7 @@ void* operator new(std::size_t n) {
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#endif
 
 namespace {
 
@@ -40,12 +47,21 @@ long allocations_in_steps(const std::string& scenario, int steps) {
 
 // The C172 in flight (engine, fuel burning and its mass update), on the ground (three gear legs,
 // friction anchors, the heightfield terrain) and the NASA brick.
-TEST(NoAllocation, C172InFlight) { EXPECT_EQ(allocations_in_steps("/scenarios/c172/cruise.xml", 500), 0); }
-TEST(NoAllocation, C172OnTheRunway) { EXPECT_EQ(allocations_in_steps("/scenarios/c172/runway.xml", 500), 0); }
-TEST(NoAllocation, NasaBrick) { EXPECT_EQ(allocations_in_steps("/scenarios/nasa/atmos_03.xml", 500), 0); }
+#define SKIP_WITHOUT_COUNTING() \
+  if (!FLIGHTSIM_COUNTING_NEW) GTEST_SKIP() << "the sanitizers replace operator new: counted in the other builds"
+TEST(NoAllocation, C172InFlight) {
+  SKIP_WITHOUT_COUNTING();
+  EXPECT_EQ(allocations_in_steps("/scenarios/c172/cruise.xml", 500), 0); }
+TEST(NoAllocation, C172OnTheRunway) {
+  SKIP_WITHOUT_COUNTING();
+  EXPECT_EQ(allocations_in_steps("/scenarios/c172/runway.xml", 500), 0); }
+TEST(NoAllocation, NasaBrick) {
+  SKIP_WITHOUT_COUNTING();
+  EXPECT_EQ(allocations_in_steps("/scenarios/nasa/atmos_03.xml", 500), 0); }
 
 // The counter counts: a step that allocates would be seen.
 TEST(NoAllocation, TheCounterSeesAnAllocation) {
+  SKIP_WITHOUT_COUNTING();
   g_allocations = 0;
   g_counting = true;
   auto p = std::make_unique<double>(1.0);
