@@ -71,11 +71,14 @@ TrimRequest parse_trim(const std::vector<std::string_view>& args) {
   return q;
 }
 
-double flap_input(const fdm::Vehicle&, double flaps_deg) {
-  // Controls::flaps is normalized to the flaps' full travel; the C172's is 30 deg. Until the
-  // vehicle file maps inputs to deflections by table, the full travel is read from the file's
-  // half-wings (30 deg for every vehicle built so far).
-  return flaps_deg / 30.0;
+// Controls::flaps is normalized to the aircraft's full flap travel.
+double flap_input(const fdm::Vehicle& v, double flaps_deg) {
+  if (flaps_deg == 0.0) return 0.0;
+  const double travel_deg = v.flap_travel_rad() / fdm::units::deg_rad;
+  if (!(travel_deg > 0.0)) throw UsageError{"trim: --flaps-deg: " + v.name() + " has no flaps"};
+  if (!(flaps_deg >= 0.0 && flaps_deg <= travel_deg))
+    throw UsageError{"trim: --flaps-deg must be within 0.." + std::to_string(travel_deg) + " for " + v.name()};
+  return flaps_deg / travel_deg;
 }
 
 void print_result(const fdm::TrimResult& t, const fdm::Vehicle& v, const fdm::Environment& env,

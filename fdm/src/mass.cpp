@@ -56,23 +56,19 @@ MassProperties MassProperties::from_elements(const std::vector<MassElement>& ele
 
 MassProperties MassProperties::from_sums(double mass_kg, const Eigen::Vector3d& first_moment_kgm,
                                          const Eigen::Matrix3d& inertia_kgm2) {
-  MassProperties p;
-  p.mass_kg = mass_kg;
-  p.first_moment_kgm = first_moment_kgm;
-  p.inertia_kgm2 = inertia_kgm2;
-  if (!(p.mass_kg > 0.0)) throw std::invalid_argument("the total mass must be positive");
+  if (!(mass_kg > 0.0)) throw std::invalid_argument("the total mass must be positive");
   // M is positive definite exactly when the inertia about the centre of mass, I_b + [S]x^2 / m
   // (Steiner's theorem backwards), is. That is computed by cancellation from numbers of the size
   // of trace(I_b), so a singular distribution (one point mass, or any masses on one line) comes
   // out with rounding-level eigenvalues of either sign, which the Cholesky factorisation below
   // accepts when they happen to be positive. Require the smallest principal moment about the
   // centre of mass to be clearly above that rounding (1e-10 of the trace is ~1e6 ulp).
-  const Eigen::Matrix3d s_cross = skew(p.first_moment_kgm);
+  const Eigen::Matrix3d s_cross = skew(first_moment_kgm);
   const Eigen::Matrix3d s_cross2 = s_cross * s_cross;
-  const Eigen::Matrix3d inertia_cm = p.inertia_kgm2 + s_cross2 / p.mass_kg;
+  const Eigen::Matrix3d inertia_cm = inertia_kgm2 + s_cross2 / mass_kg;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(inertia_cm, Eigen::EigenvaluesOnly);
   if (principal.info() != Eigen::Success ||
-      !(principal.eigenvalues().minCoeff() > 1e-10 * std::abs(p.inertia_kgm2.trace())))
+      !(principal.eigenvalues().minCoeff() > 1e-10 * std::abs(inertia_kgm2.trace())))
     throw std::invalid_argument("the inertia tensor about the centre of mass is not positive definite");
   return from_sums_unchecked(mass_kg, first_moment_kgm, inertia_kgm2);
 }
@@ -83,7 +79,7 @@ MassProperties MassProperties::from_sums_unchecked(double mass_kg, const Eigen::
   p.mass_kg = mass_kg;
   p.first_moment_kgm = first_moment_kgm;
   p.inertia_kgm2 = inertia_kgm2;
-  const Eigen::Matrix<double, 6, 6> M = generalized_mass_matrix(p.mass_kg, p.first_moment_kgm, p.inertia_kgm2);
+  const Eigen::Matrix<double, 6, 6> M = generalized_mass_matrix(mass_kg, first_moment_kgm, inertia_kgm2);
   const Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt(M);  // M is symmetric positive definite
   if (llt.info() != Eigen::Success)
     throw std::invalid_argument("the inertia tensor about the body origin is not positive definite");

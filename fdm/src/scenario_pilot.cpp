@@ -51,8 +51,7 @@ constexpr double kPitchPerPitchRate = 1.0; // s
 constexpr double kAttitudePerSpeed = 0.05; // rad of pitch attitude per m/s too fast
 constexpr double kAttitudePerSpeedIntegral = 0.02;  // rad per (m/s s)
 
-double variable_of(const Simulation& sim, EventVariable v) {
-  const InstrumentData d = instrument_data(sim);
+double variable_of(const Simulation& sim, const InstrumentData& d, EventVariable v) {
   switch (v) {
     case EventVariable::CalibratedAirspeed: return d.indicated_airspeed_mps;
     case EventVariable::Altitude: return sim.conditions().position.height_m;
@@ -67,15 +66,15 @@ double variable_of(const Simulation& sim, EventVariable v) {
 ScenarioPilot::ScenarioPilot(std::vector<ScenarioEvent> events, Controls initial)
     : events_(std::move(events)), done_(events_.size(), false), controls_(initial) {}
 
-bool ScenarioPilot::triggered(const ScenarioEvent& e, const Simulation& sim) const {
+bool ScenarioPilot::triggered(const ScenarioEvent& e, const Simulation& sim, const InstrumentData& d) const {
   const double t = sim.time_s();
   if (e.at_time_s && t + 1e-9 < *e.at_time_s) return false;
   if (!e.when) return true;
-  const double x = variable_of(sim, e.when->variable);
+  const double x = variable_of(sim, d, e.when->variable);
   return e.when->below ? x < e.when->value : x > e.when->value;
 }
 
-void ScenarioPilot::fire(const ScenarioEvent& e, const Simulation& sim) {
+void ScenarioPilot::fire(const ScenarioEvent& e, const Simulation& sim, const InstrumentData& d) {
   const double t = sim.time_s();
   fired_at_.push_back(t);
   for (const ControlSetting& s : e.sets) {
@@ -93,7 +92,7 @@ void ScenarioPilot::fire(const ScenarioEvent& e, const Simulation& sim) {
     if (h.kind == HoldKind::PitchAttitude) a.base_input = controls_.pitch;
     if (h.kind == HoldKind::Airspeed) {
       a.base_input = controls_.pitch;
-      if (h.rate > 0.0) a.reference = instrument_data(sim).indicated_airspeed_mps;
+      if (h.rate > 0.0) a.reference = d.indicated_airspeed_mps;
     }
     holds_.push_back(a);
   }
@@ -107,7 +106,7 @@ void ScenarioPilot::apply_ramps(double t) {
   std::erase_if(ramps_, [&](const Ramp& r) { return t >= r.start_s + r.duration_s; });
 }
 
-void ScenarioPilot::fly_holds(const Simulation& sim, double dt_s) {
+void ScenarioPilot::fly_holds(const Simulation& sim, const InstrumentData& d, double dt_s) {
   const FlightConditions c = sim.conditions();
   const EulerAngles e = euler_from_dcm(c.T_body_from_ned);
   const Eigen::Vector3d& w = c.omega_air_body_rps;
@@ -120,7 +119,7 @@ void ScenarioPilot::fly_holds(const Simulation& sim, double dt_s) {
       const double step = h.setting.rate * dt_s;
       if (h.setting.rate > 0.0)
         h.reference += std::clamp(h.setting.target - h.reference, -step, step);
-      const double error = instrument_data(sim).indicated_airspeed_mps - h.reference;
+      const double error = d.indicated_airspeed_mps - h.reference;
       h.integral = std::clamp(h.integral + error * dt_s, -50.0, 50.0);
       airspeed = &h;
     }
@@ -130,7 +129,7 @@ void ScenarioPilot::fly_holds(const Simulation& sim, double dt_s) {
     double attitude = 0.0;
     if (h.setting.kind == HoldKind::PitchAttitude) attitude = h.setting.target;
     else if (&h == airspeed)
-      attitude = h.base_attitude + kAttitudePerSpeed * (instrument_data(sim).indicated_airspeed_mps - h.reference) +
+      attitude = h.base_attitude + kAttitudePerSpeed * (d.indicated_airspeed_mps - h.reference) +
                  kAttitudePerSpeedIntegral * h.integral;
     else continue;
     controls_.pitch = std::clamp(h.base_input + kPitchPerAttitude * (attitude - e.pitch_rad) - kPitchPerPitchRate * w.y(),
@@ -139,13 +138,14 @@ void ScenarioPilot::fly_holds(const Simulation& sim, double dt_s) {
 }
 
 Controls ScenarioPilot::next(const Simulation& sim) {
+  const InstrumentData d = instrument_data(sim);  // what the pilot reads, once per step
   for (std::size_t i = 0; i < events_.size(); ++i) {
-    if (done_[i] || !triggered(events_[i], sim)) continue;
+    if (done_[i] || !triggered(events_[i], sim, d)) continue;
     done_[i] = true;
-    fire(events_[i], sim);
+    fire(events_[i], sim, d);
   }
   apply_ramps(sim.time_s());
-  fly_holds(sim, sim.step_s());
+  fly_holds(sim, d, sim.step_s());
   return controls_;
 }
 

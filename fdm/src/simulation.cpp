@@ -105,9 +105,9 @@ Controls Simulation::fed(const Controls& c) const {
   return starved;
 }
 
-void Simulation::burn_fuel(double dt_s) {
+void Simulation::burn_fuel(const FlightConditions& c, double dt_s) {
   if (fuel_kg_.empty() || fuel_frozen_) return;
-  double burn_kg = vehicle_->read(conditions(), state_.components, discrete_).fuel_flow_kg_s * dt_s;
+  double burn_kg = vehicle_->read(c, state_.components, discrete_).fuel_flow_kg_s * dt_s;
   if (!(burn_kg > 0.0)) return;
   // Equal shares from the tanks that still hold fuel (the selector on BOTH); what an emptied
   // tank cannot give comes from the others on the next pass.
@@ -138,8 +138,10 @@ void Simulation::step(const Controls& pilot) {
   state_.att_ecef.normalize();  // keep the quaternion a rotation; the error is O(h^5) per step
   ++step_count_;
   // Stateful subsystems advance once per step, outside the derivative (and never inside RK4).
-  if (!discrete_.empty()) vehicle_->update(conditions(controls), state_.components, discrete_, h);
-  burn_fuel(h);
+  if (discrete_.empty() && fuel_kg_.empty()) return;
+  const FlightConditions after = conditions(controls);  // once, for both
+  if (!discrete_.empty()) vehicle_->update(after, state_.components, discrete_, h);
+  burn_fuel(after, h);
 }
 
 }  // namespace fdm

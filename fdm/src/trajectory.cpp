@@ -9,7 +9,9 @@ namespace {
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
 }
 
-TrajectoryPoint sample(const Simulation& sim) {
+TrajectoryPoint sample(const Simulation& sim) { return sample(sim, instrument_data(sim)); }
+
+TrajectoryPoint sample(const Simulation& sim, const InstrumentData& d) {
   const RigidBodyState& s = sim.state();
   const FlightConditions c = sim.conditions();
   const EulerAngles e = euler_from_dcm(c.T_body_from_ned);
@@ -41,7 +43,6 @@ TrajectoryPoint sample(const Simulation& sim) {
   p.density_kg_m3 = c.air.density_kg_m3;
   p.speed_of_sound_mps = c.air.speed_of_sound_mps;
   p.gravitation_mps2 = sim.environment().earth.gravitation_ecef(s.pos_ecef_m).norm();
-  const InstrumentData d = instrument_data(sim);
   p.cas_mps = d.indicated_airspeed_mps;
   p.climb_mps = d.vertical_speed_mps;
   p.engine_rpm = d.engine_rpm;

@@ -1,5 +1,6 @@
 #include "fdm/vehicle.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -95,6 +96,12 @@ void Vehicle::update(const FlightConditions& c, const ComponentStates& x, std::s
     force_models_[i]->update(c, xs.subspan(s.continuous_offset, s.continuous_count),
                              d.subspan(s.discrete_offset, s.discrete_count), dt_s);
   }
+}
+
+double Vehicle::flap_travel_rad() const {
+  double travel = 0.0;
+  for (const auto& m : force_models_) travel = std::max(travel, m->flap_travel_rad());
+  return travel;
 }
 
 ComponentReadings Vehicle::read(const FlightConditions& c, const ComponentStates& x, std::span<const double> d) const {

@@ -38,12 +38,12 @@ struct Case {
   enum Mode { Level, Glide, FullThrottleClimb } mode;
 };
 
-fdm::TrimTarget target_of(const Case& c, const fdm::Environment& env) {
+fdm::TrimTarget target_of(const Case& c, const fdm::Environment& env, const fdm::Vehicle& v) {
   fdm::TrimTarget t;
   t.position.height_m = c.altitude_ft * kFt;
   t.tas_mps = fdm::true_airspeed_from_calibrated_mps(c.cas_kt * kt_mps, env.atmosphere.at_geometric(t.position.height_m));
   t.turn_rate_rps = c.turn_rate_dps * fdm::units::deg_rad;
-  t.controls.flaps = c.flaps_deg / 30.0;  // the C172's full flap travel
+  t.controls.flaps = c.flaps_deg * fdm::units::deg_rad / v.flap_travel_rad();
   // Leaned for best power, as the handbook's figures above 3000 ft assume (full rich at 12,000 ft
   // is so rich that the engine loses most of its power).
   t.controls.mixture = fdm::PistonEngine::best_power_mixture(env.atmosphere.at_geometric(t.position.height_m).density_kg_m3);
@@ -93,7 +93,7 @@ TEST(Trim, ConvergesOverTheEnvelope) {
       {158, 0, 0, 15, Case::Glide},        {80, 0, 0, -15, Case::FullThrottleClimb},
   };
   for (const Case& c : cases) {
-    const fdm::TrimResult t = fdm::trim(v, env, target_of(c, env));
+    const fdm::TrimResult t = fdm::trim(v, env, target_of(c, env, v));
     ASSERT_TRUE(t.converged) << describe(c) << ": " << t.failure;
     EXPECT_LT(t.max_residual, 1e-7) << describe(c);
     // Coordinated: the ball is centred, so in a turn the bank follows tan(phi) = V psi_dot / g
@@ -110,6 +110,8 @@ TEST(Trim, ConvergesOverTheEnvelope) {
 }
 
 // The unknown airspeed (throttle and climb given) and the given one agree.
+TEST(Trim, TheFlapTravelIsTheFiles) { EXPECT_NEAR(c172()->flap_travel_rad(), 30.0 * fdm::units::deg_rad, 1e-12); }
+
 TEST(Trim, SolvesForTheAirspeedAtAGivenPower) {
   const fdm::Environment env = in_the_air();
   fdm::TrimTarget t;

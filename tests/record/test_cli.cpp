@@ -101,6 +101,30 @@ TEST(RecordCli, ARecordedRunIsTheRunAndVerifiesBitForBit) {
   std::filesystem::remove_all(r.dir);
 }
 
+// A scenario that starts trimmed (shaft speed given), loaded to 2400 lb and flown by its events:
+// the recording holds the trimmed start in its header, the run is run_scenario's bit for bit, and
+// verify re-simulates it.
+TEST(RecordCli, ATrimmedLoadedEventFlownScenarioVerifies) {
+  const std::filesystem::path dir = temp_dir("trimmed");
+  const std::filesystem::path scenario = std::string(FLIGHTSIM_DATA_DIR) + "/scenarios/c172/stall.xml";
+  fdm::Scenario sc = fdm::load_scenario(scenario);
+  sc.duration_s = 5.0;  // the throttle ramp and the holds engage within it
+  ASSERT_GT(sc.initial.component_states.size(), 0);
+  std::vector<fdm::TrajectoryPoint> recorded, plain;
+  std::ostringstream o, e;
+  const auto run = flightsim::run_recorded(sc, scenario, fdm::load_scenario_vehicle(sc), dir / "t.flrec", false,
+                                           [&](const fdm::TrajectoryPoint& p) { recorded.push_back(p); }, o, e);
+  ASSERT_TRUE(run.recorded) << e.str();
+  fdm::run_scenario(sc, fdm::load_scenario_vehicle(sc), [&](const fdm::TrajectoryPoint& p) { plain.push_back(p); });
+  ASSERT_EQ(recorded.size(), plain.size());
+  for (std::size_t i = 0; i < plain.size(); ++i)
+    EXPECT_EQ(std::memcmp(&recorded[i], &plain[i], sizeof plain[i]), 0) << "sample " << i;
+  std::string out, err;
+  EXPECT_EQ(call(flightsim::verify_command, {(dir / "t.flrec").string()}, out, err), 0) << out << err;
+  EXPECT_NE(out.find("1001 frames re-simulated, identical bit for bit"), std::string::npos) << out;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(RecordCli, ARealTimeRecordedRunVerifies) {
   const RecordedFlight r = recorded_run("realtime", 0.5, true);
   std::string out, err;

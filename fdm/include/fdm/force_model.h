@@ -58,6 +58,8 @@ class ForceModel {
   /// Once per step, after RK4, at the new state: advances the discrete states (over `dt_s`).
   virtual void update(const FlightConditions& /*c*/, std::span<const double> /*continuous*/,
                       std::span<double> /*discrete*/, double /*dt_s*/) const {}
+  /// The flap deflection at Controls::flaps = 1, for a component that has flaps (else 0).
+  virtual double flap_travel_rad() const { return 0.0; }
   /// Adds what the component shows on the panel at this state (engine speed, power, ...).
   virtual void read(const FlightConditions& /*c*/, std::span<const double> /*continuous*/,
                     std::span<const double> /*discrete*/, ComponentReadings& /*readings*/) const {}

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fdm/controls.h"
+#include "fdm/instruments.h"
 #include "fdm/simulation.h"
 
 namespace fdm {
@@ -64,10 +65,10 @@ class ScenarioPilot {
     double base_attitude = 0.0;  // the pitch attitude then (the airspeed hold's datum)
     double integral = 0.0;
   };
-  bool triggered(const ScenarioEvent& e, const Simulation& sim) const;
-  void fire(const ScenarioEvent& e, const Simulation& sim);
+  bool triggered(const ScenarioEvent& e, const Simulation& sim, const InstrumentData& d) const;
+  void fire(const ScenarioEvent& e, const Simulation& sim, const InstrumentData& d);
   void apply_ramps(double t);
-  void fly_holds(const Simulation& sim, double dt_s);
+  void fly_holds(const Simulation& sim, const InstrumentData& d, double dt_s);
 
   std::vector<ScenarioEvent> events_;
   std::vector<bool> done_;

@@ -101,7 +101,7 @@ class Simulation {
   std::vector<double> fuel_kg_;   // per tank (sized once per vehicle)
   MassProperties mass_;
   bool fuel_frozen_ = false;
-  void burn_fuel(double dt_s);
+  void burn_fuel(const FlightConditions& after_step, double dt_s);
   void load_fuel();  // the vehicle's initial loading
   Controls fed(const Controls& c) const;  // with no fuel left, the mixture is cut off
 };

@@ -3,6 +3,7 @@
 #include <array>
 #include <string_view>
 
+#include "fdm/instruments.h"
 #include "fdm/simulation.h"
 
 namespace fdm {
@@ -32,6 +33,9 @@ inline constexpr std::array<std::string_view, 30> kTrajectoryColumns{
     "fuel_kg", "on_ground"};
 
 TrajectoryPoint sample(const Simulation& sim);
+/// The same with the cockpit columns from instrument data already computed for this state
+/// (the FDM thread computes them once per publication, for the snapshot too).
+TrajectoryPoint sample(const Simulation& sim, const InstrumentData& instruments);
 std::array<double, kTrajectoryColumns.size()> as_array(const TrajectoryPoint& p);
 
 }  // namespace fdm

@@ -55,6 +55,9 @@ class Vehicle {
   void update(const FlightConditions& c, const ComponentStates& continuous, std::span<double> discrete,
               double dt_s) const;
 
+  /// The flaps' full travel (the largest of the components'), 0 without flaps: the deflection at
+  /// Controls::flaps = 1.
+  double flap_travel_rad() const;
   /// What the components show on the panel at this state.
   ComponentReadings read(const FlightConditions& c, const ComponentStates& continuous,
                          std::span<const double> discrete) const;

@@ -83,6 +83,9 @@ void put_initial(ByteWriter& w, const rt::PlainInitialConditions& ic) {
   w.u8(ic.has_airspeed);
   for (double v : {ic.airspeed_mps, ic.alpha_rad, ic.beta_rad, ic.roll_rad, ic.pitch_rad, ic.heading_rad}) w.f64(v);
   put_vec(w, ic.omega_body_rps.data(), 3);
+  w.u8(ic.in_flight);
+  w.u8(static_cast<std::uint8_t>(ic.component_count));
+  put_vec(w, ic.components.data(), static_cast<int>(ic.component_count));
 }
 
 rt::PlainInitialConditions get_initial(ByteReader& r) {
@@ -95,6 +98,9 @@ rt::PlainInitialConditions get_initial(ByteReader& r) {
   for (double* v : {&ic.airspeed_mps, &ic.alpha_rad, &ic.beta_rad, &ic.roll_rad, &ic.pitch_rad, &ic.heading_rad})
     *v = r.finite_f64("initial condition");
   for (double& v : ic.omega_body_rps) v = r.finite_f64("body rate");
+  ic.in_flight = r.below(2, "in-flight flag") != 0;
+  ic.component_count = r.below(kMaxComponentStates + 1, "initial component state count");
+  get_vec(r, ic.components.data(), static_cast<int>(ic.component_count));
   return ic;
 }
 

@@ -133,10 +133,10 @@ rt::Snapshot Player::snapshot_at(double t) const {
   s.att_ecef_wxyz = st.att_ecef_wxyz;
   s.vel_body_mps = st.vel_body_mps;
   s.omega_body_rps = st.omega_body_rps;
-  s.sample = sample(derive_);
-  s.sample.time_s = s.time_s;
   s.controls = a.inputs;
-  s.instruments = instrument_data(derive_);
+  s.instruments = instrument_data(derive_, a.inputs);  // the engine's readings at the recorded throttle
+  s.sample = sample(derive_, s.instruments);
+  s.sample.time_s = s.time_s;
   fill_history(s, a.serial);
   return s;
 }

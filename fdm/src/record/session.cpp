@@ -66,13 +66,18 @@ const char* to_string(VehicleFileStatus s) {
   return "?";
 }
 
-Environment environment_of(const RecordingHeader& h) {
-  // The terrain (a heightfield) is the scenario file's; the rest is in the header.
-  Scenario sc = h.scenario_file.empty() ? Scenario{} : load_scenario(h.scenario_file);
+namespace {
+// The terrain (a heightfield) is the scenario file's; the rest is in the header.
+Environment environment_of(const RecordingHeader& h, Scenario sc) {
   sc.earth = h.earth;
   sc.isa_offset_K = h.isa_offset_K;
   sc.wind_layers = h.wind;
   return sc.environment();
+}
+}  // namespace
+
+Environment environment_of(const RecordingHeader& h) {
+  return environment_of(h, h.scenario_file.empty() ? Scenario{} : load_scenario(h.scenario_file));
 }
 
 Simulation simulation_of(const RecordingHeader& h, std::shared_ptr<const Vehicle> vehicle) {
@@ -80,15 +85,11 @@ Simulation simulation_of(const RecordingHeader& h, std::shared_ptr<const Vehicle
 }
 
 // With a scenario file (checked by CRC), the vehicle is loaded as the scenario loads it (its
-// <loading>), and the start's in-flight components and trimmed shaft speeds, which the header's
-// initial conditions (version 1) do not carry, are the scenario's.
+// <loading>); the initial conditions, trimmed shaft speeds included, are the header's.
 Simulation load_simulation(const RecordingHeader& h) {
   if (h.scenario_file.empty()) return simulation_of(h, load_vehicle(h.vehicle_file));
-  const Scenario sc = load_scenario(h.scenario_file);
-  InitialConditions ic = rt::from_plain(h.initial);
-  ic.in_flight = sc.initial.in_flight;
-  ic.component_states = sc.initial.component_states;
-  return Simulation(load_scenario_vehicle(sc), environment_of(h), ic, h.step_s);
+  const Scenario sc = load_scenario(h.scenario_file);  // read once: its loading and its terrain
+  return Simulation(load_scenario_vehicle(sc), environment_of(h, sc), rt::from_plain(h.initial), h.step_s);
 }
 
 }  // namespace fdm::record

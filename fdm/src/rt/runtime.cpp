@@ -253,9 +253,9 @@ void Runtime::publish() {
     s.omega_body_rps[i] = st.omega_body_rps[i];
   }
   s.att_ecef_wxyz = {st.att_ecef.w(), st.att_ecef.x(), st.att_ecef.y(), st.att_ecef.z()};
-  s.sample = sample(sim_);
   s.controls = sim_.controls();
   s.instruments = instrument_data(sim_);
+  s.sample = sample(sim_, s.instruments);
   check_limits(s.instruments);
   Telemetry& t = telemetry_;
   t.step_compute_p50_ns = compute_hist_.percentile(0.5);

@@ -22,6 +22,9 @@ PlainInitialConditions to_plain(const InitialConditions& ic) {
   p.pitch_rad = ic.attitude.pitch_rad;
   p.heading_rad = ic.attitude.heading_rad;
   p.omega_body_rps = plain(ic.omega_body_rps);
+  p.in_flight = ic.in_flight;
+  p.component_count = static_cast<std::uint32_t>(ic.component_states.size());
+  for (Eigen::Index i = 0; i < ic.component_states.size(); ++i) p.components[static_cast<std::size_t>(i)] = ic.component_states[i];
   return p;
 }
 
@@ -33,6 +36,8 @@ InitialConditions from_plain(const PlainInitialConditions& p) {
   ic.airspeed_angles = {p.alpha_rad, p.beta_rad};
   ic.attitude = {p.roll_rad, p.pitch_rad, p.heading_rad};
   ic.omega_body_rps = vec(p.omega_body_rps);
+  ic.in_flight = p.in_flight;
+  ic.component_states = ComponentStates::Map(p.components.data(), static_cast<Eigen::Index>(p.component_count));
   return ic;
 }
 

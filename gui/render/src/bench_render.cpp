@@ -21,7 +21,7 @@ fdm::rt::Snapshot threshold(const fdm::HeightfieldTerrain& t) {
 struct World {
   scene::Scene scene;
   render::OffscreenRenderer renderer{1280, 720};
-  // The C172 on the threshold of runway 09, as data/scene/c172_runway.xml places it.
+  // The C172 on the threshold of runway 09, as data/scenarios/c172/runway.xml places it.
   fdm::rt::Snapshot snapshot = threshold(scene.terrain());
 };
 

@@ -27,6 +27,9 @@ struct PlainInitialConditions {
   double airspeed_mps = 0.0, alpha_rad = 0.0, beta_rad = 0.0;
   double roll_rad = 0.0, pitch_rad = 0.0, heading_rad = 0.0;
   std::array<double, 3> omega_body_rps{};
+  bool in_flight = false;                 // components as in steady flight (engines running)
+  std::uint32_t component_count = 0;      // given component states (a trimmed start), else 0
+  std::array<double, kMaxComponentStates> components{};
 };
 PlainInitialConditions to_plain(const InitialConditions& ic);
 InitialConditions from_plain(const PlainInitialConditions& p);
