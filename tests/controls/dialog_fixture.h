@@ -39,9 +39,10 @@ class DialogTest : public ::testing::Test {
     fs::remove_all(dir);
   }
 
-  void open() {
+  void open(input::LeverKeys levers = input::LeverKeys::Throttle) {
     input::InputConfig c;
     c.mapping_file = file;
+    c.levers = levers;
     input = std::make_unique<input::InputThread>(c);
     input->start();
     dialog = std::make_unique<controls::ControlsDialog>(*input);

@@ -35,6 +35,15 @@ TEST_F(DialogView, TheKeyboardPageListsFlightGearsKeys) {
   EXPECT_EQ(keys_of(keys, "Throttle up"), "Page Up, Keypad 9");
 }
 
+TEST_F(DialogView, AHelicoptersKeyboardPageListsTheCollectiveKeys) {
+  open(flightsim::input::LeverKeys::Collective);  // the R44's input thread
+  auto* keys = widget<QTableWidget>(QStringLiteral("keys"));
+  ASSERT_NE(keys, nullptr);
+  EXPECT_EQ(keys_of(keys, "Collective up"), "Page Up, Keypad 9");
+  EXPECT_EQ(keys_of(keys, "Collective down"), "Page Down, Keypad 3");
+  EXPECT_EQ(keys_of(keys, "Throttle up"), "");  // no key moves the twist grip
+}
+
 TEST_F(DialogView, RendersWithTheLiveBarFilledToTheMappedValue) {
   VirtualDevice stick(SDL_JOYSTICK_TYPE_FLIGHT_STICK, 4, 8, 1, "Saitek-like Flight Stick");
   stick.axis(0, 12000);

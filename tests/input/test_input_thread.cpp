@@ -124,6 +124,28 @@ TEST_F(InputThreadTest, ACorruptMappingFileIsReportedAndSaveWritesANewOne) {
   EXPECT_EQ(*back.mappings.find(m.guid), m);
 }
 
+TEST_F(InputThreadTest, StartValuesArePublishedAndTheLeverModeIsKnown) {
+  InputConfig c = config();
+  c.levers = LeverKeys::Collective;
+  InputThread input(std::move(c));
+  EXPECT_EQ(input.levers(), LeverKeys::Collective);
+  input.start();
+  fdm::Controls start;
+  start.collective = 0.45;
+  start.throttle = 1.0;  // the R44's twist grip open
+  start.parking_brake = true;
+  input.set_values(start);
+  ASSERT_TRUE(wait_for([&] { return published.load().collective == 0.45; }));
+  EXPECT_EQ(published.load().throttle, 1.0);
+  EXPECT_TRUE(published.load().parking_brake);
+  input.key_down(Key::PageUp);  // the collective moves on from 0.45
+  ASSERT_TRUE(wait_for([&] { return published.load().collective > 0.5; }));
+  input.key_up(Key::PageUp);
+  EXPECT_EQ(published.load().throttle, 1.0);
+  input.stop();
+  EXPECT_EQ(InputThread(config()).levers(), LeverKeys::Throttle);
+}
+
 TEST_F(InputThreadTest, ARateOutOfRangeIsRefused) {
   for (double rate : {0.0, -5.0, 1e9, std::nan("")}) {
     InputConfig c = config();

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "flightsim/input/control_mixer.h"
+#include "flightsim/input/default_mappings.h"
 
 namespace {
 
@@ -182,6 +183,60 @@ TEST(Keyboard, EveryKeyNameRoundTrips) {
   }
   EXPECT_EQ(key_from_name("kp_enter"), Key::KpEnter);
   EXPECT_EQ(key_from_name("nope"), std::nullopt);
+}
+
+// A trimmed start's settings: the keys carry on from them.
+fdm::Controls trimmed_start() {
+  fdm::Controls c;
+  c.pitch = -0.1;
+  c.roll = 0.04;  // a trim's small aileron: the sprung keys do not take it
+  c.throttle = 0.6;
+  c.pitch_trim = 0.15;
+  c.flaps = 1.0 / 3.0;
+  c.parking_brake = true;
+  return c;
+}
+
+TEST(Keyboard, StartValuesAreWhereTheKeysCarryOnFrom) {
+  ControlMixer m;
+  m.set_values(trimmed_start());
+  m.step(kDt);
+  EXPECT_EQ(m.controls().throttle, 0.6);
+  EXPECT_EQ(m.controls().pitch, -0.1);
+  EXPECT_EQ(m.controls().pitch_trim, 0.15);
+  EXPECT_TRUE(m.controls().parking_brake);
+  EXPECT_EQ(m.controls().roll, 0.0);  // sprung: stays centred
+  m.key_down(Key::PageUp);
+  run(m, 0.4);
+  EXPECT_NEAR(m.controls().throttle, 0.6 + 0.5 * 0.4, kTol);  // 0.5 per second from 0.6, not from 0
+  m.key_up(Key::PageUp);
+  m.key_down(Key::F);  // one notch on from the start's first notch
+  m.step(kDt);
+  EXPECT_NEAR(m.controls().flaps, 2.0 / 3.0, kTol);
+  m.key_down(Key::B, {true, false});  // the parking brake toggles off from the start's "set"
+  m.step(kDt);
+  EXPECT_FALSE(m.controls().parking_brake);
+}
+
+TEST(Keyboard, StartValuesLeaveTheAxesADeviceDrives) {
+  ControlMixer m;
+  DeviceMapping stick = default_mapping({std::string(32, 'a'), "stick", DeviceKind::Joystick,
+                                         JoystickType::FlightStick, 4, 8, 1});
+  m.connect(1, stick);
+  DeviceState s;
+  s.axes = {0, 0, 0, 0};
+  s.buttons.assign(8, 0);
+  s.hats.assign(1, 0);
+  m.update(1, s);
+  m.set_values(trimmed_start());
+  m.step(kDt);
+  EXPECT_EQ(m.controls().pitch, 0.0);  // the stick is centred, and the stick drives pitch
+  EXPECT_EQ(m.controls().pitch_trim, 0.15);  // buttons and keys only
+}
+
+TEST(Keyboard, TheMixerSaysWhatTheLeverKeysMove) {
+  EXPECT_EQ(ControlMixer().levers(), LeverKeys::Throttle);
+  EXPECT_EQ(ControlMixer(DigitalRates{}, LeverKeys::Collective).levers(), LeverKeys::Collective);
 }
 
 }  // namespace

@@ -146,7 +146,7 @@ ControlsDialog::ControlsDialog(input::InputThread& input, QWidget* parent)
                                   "drives; the ailerons and rudder recentre when the keys are released."));
   keys_note->setWordWrap(true);
   keys_layout->addWidget(keys_note);
-  keys_layout->addWidget(new KeyboardHelp);
+  keys_layout->addWidget(new KeyboardHelp(input.levers()));
   tabs->addTab(keys_page, tr("Keyboard"));
   d.hint = new QLabel(tr("Choose a device, then click Assign beside a control and move the axis or press the "
                          "button you want for it."));

@@ -80,6 +80,13 @@ void ControlMixer::forget(const std::string& guid) {
   reassign();
 }
 
+void ControlMixer::set_values(const fdm::Controls& c) {
+  fdm::Controls v = c;
+  v.roll = digital_.values().roll;
+  v.yaw = digital_.values().yaw;
+  digital_.set_values(v);
+}
+
 void ControlMixer::reassign() {
   for (int i = 0; i < kAxisActionCount; ++i) {
     const auto a = static_cast<AxisAction>(i);

@@ -84,7 +84,8 @@ InputStatus InputThread::status() const {
 void InputThread::apply(Command& c) {
   ControlMixer& mx = engine_.mixer();
   std::visit(Overload{[&](KeyDown& k) { mx.key_down(k.key, k.mods); }, [&](KeyUp& k) { mx.key_up(k.key); },
-                      [&](ReleaseKeys&) { mx.release_keys(); }, [&](DeviceMapping& m) { engine_.set_mapping(m); },
+                      [&](ReleaseKeys&) { mx.release_keys(); }, [&](Values& v) { mx.set_values(v.controls); },
+                      [&](DeviceMapping& m) { engine_.set_mapping(m); },
                       [&](Reset& r) { engine_.reset_mapping(r.guid); }, [&](Forget& f) { mx.forget(f.guid); }},
              c);
 }

@@ -48,6 +48,12 @@ class ControlMixer {
   void key_down(Key k, Modifiers m = {});
   void key_up(Key k) { keyboard_.key_up(k); }
   void release_keys() { keyboard_.release_all(); }
+  /// The keys' controls start from these (a trimmed start's throttle, elevator and trim; a ground
+  /// start's parking brake), so a key moves a control on from the setting in effect instead of
+  /// from where the keys last left it. Roll and yaw stay where they are: their keys are sprung.
+  /// Axes a device drives are not affected.
+  void set_values(const fdm::Controls& c);
+  LeverKeys levers() const { return keyboard_.levers(); }
 
   /// One fixed step: button edges, held actions, ramps, then the controls.
   void step(double dt_s);

@@ -3,6 +3,7 @@
 // cycle's fdm::Controls through a callback (publish_to() gives one for the FDM runtime's input
 // slot). The GUI talks to it from its own thread:
 //   keys in      -> key_down/key_up, applied at the next cycle;
+//   start values -> set_values (a new flight's, a reset's), applied at the next cycle;
 //   events out   <- next_event(), a lock-free queue of the presses the GUI must act on;
 //   status out   <- status(): devices with live raw values and mappings, the controls, the
 //                   warning for an unplugged device, any mapping-file error;
@@ -70,6 +71,10 @@ class InputThread {
   void key_down(Key k, Modifiers m = {}) { post(KeyDown{k, m}); }
   void key_up(Key k) { post(KeyUp{k}); }
   void release_keys() { post(ReleaseKeys{}); }
+  /// The keys' controls start from these at the next cycle (ControlMixer::set_values).
+  void set_values(const fdm::Controls& c) { post(Values{c}); }
+  /// What the throttle keys move (the R44's collective, or the throttle).
+  LeverKeys levers() const { return config_.levers; }
   void set_mapping(DeviceMapping m) { post(std::move(m)); }
   void reset_mapping(std::string guid) { post(Reset{std::move(guid)}); }
   void forget(std::string guid) { post(Forget{std::move(guid)}); }
@@ -84,9 +89,10 @@ class InputThread {
   struct KeyDown { Key key; Modifiers mods; };
   struct KeyUp { Key key; };
   struct ReleaseKeys {};
+  struct Values { fdm::Controls controls; };
   struct Reset { std::string guid; };
   struct Forget { std::string guid; };
-  using Command = std::variant<KeyDown, KeyUp, ReleaseKeys, DeviceMapping, Reset, Forget>;
+  using Command = std::variant<KeyDown, KeyUp, ReleaseKeys, Values, DeviceMapping, Reset, Forget>;
 
   void post(Command c);
   void run();

@@ -54,6 +54,8 @@ class Keyboard {
 
   /// Whether any key now holds this action.
   bool held(ButtonAction a) const;
+  /// What the throttle keys move.
+  LeverKeys levers() const { return levers_; }
 
  private:
   static constexpr std::uint8_t kNone = 0xff;
