@@ -150,7 +150,11 @@ double profile_drag(const BladeParameters& b, double ct) {
 double torque_coefficient(const BladeParameters& b, const BladeInputs& in, double ct, double beta_1c) {
   const double mu = std::min(in.mu, kMaxMu);
   const double induced = (b.induced_power_factor * in.lambda_0 - in.mu_z + mu * beta_1c) * ct;
-  return induced + b.solidity * profile_drag(b, ct) / 8.0 * (1.0 + 3.0 * mu * mu);
+  // The profile drag's own torque (2.155). Its in-plane H force is a force on the hub (see
+  // profile_h_force_coefficient), which the thrust's tilt pays for in the term above: the two
+  // make the classic profile power sigma delta / 8 (1 + 3 mu^2); 1 + 3 mu^2 here as well would pay
+  // for the H force twice.
+  return induced + b.solidity * profile_drag(b, ct) / 8.0 * (1.0 + mu * mu);
 }
 
 double profile_h_force_coefficient(const BladeParameters& b, const BladeInputs& in, double ct) {

@@ -34,8 +34,10 @@ double axial_weight(double mu_x, double lambda_h) {
 
 double hover_inflow(double ct) { return std::copysign(std::sqrt(std::abs(ct) / 2.0), ct); }
 
-double axial_inflow(double ct, double mu_z) {
-  const double lh = std::sqrt(std::max(ct, 0.0) / 2.0);
+namespace {
+
+// The axial regions with `lh` as the inflow of level flight (lambda_h itself in axial flight).
+double axial_regions(double lh, double mu_z) {
   if (mu_z <= 0.0) {  // climb and hover (2.78), mu_C = -mu_z
     const double half = -mu_z / 2.0;
     return -half + std::sqrt(half * half + lh * lh);
@@ -44,6 +46,18 @@ double axial_inflow(double ct, double mu_z) {
   if (mu_z <= 2.0 * lh) return 7.0 * lh - 3.0 * mu_z;  // (2.81): lh (7 - 3 mu_D / lh)
   const double half = mu_z / 2.0;                      // windmill brake (2.79)
   return half - std::sqrt(std::max(half * half - lh * lh, 0.0));
+}
+
+}  // namespace
+
+double axial_inflow(double ct, double mu_z) { return axial_regions(std::sqrt(std::max(ct, 0.0) / 2.0), mu_z); }
+
+double level_flight_inflow(double ct, double mu_x) {
+  // (2.90) at mu_z = 0 is a quadratic in lambda^2: lambda^4 + mu_x^2 lambda^2 - lambda_h^4 = 0.
+  const double lh2 = std::max(ct, 0.0) / 2.0, m2 = mu_x * mu_x;
+  // The root written without the cancellation of sqrt(m2^2 + 4 lh2^2) - m2 at large mu_x.
+  const double disc = std::sqrt(m2 * m2 + 4.0 * lh2 * lh2);
+  return disc > 0.0 ? std::sqrt(2.0 * lh2 * lh2 / (disc + m2)) : 0.0;
 }
 
 double forward_flight_inflow(double ct, double mu_x, double mu_z) {
@@ -72,10 +86,12 @@ double forward_flight_inflow(double ct, double mu_x, double mu_z) {
 double uniform_inflow(double ct, double mu_x, double mu_z) {
   if (ct < 0.0) return -uniform_inflow(-ct, mu_x, -mu_z);
   if (!(ct > 0.0)) return 0.0;
-  const double forward = forward_flight_inflow(ct, mu_x, mu_z);
-  if (mu_z <= 0.0) return forward;  // no vortex ring in climb: (2.90) holds, and is (2.78) at mu_x = 0
+  // No vortex ring in climb: (2.90) holds, and is (2.78) at mu_x = 0.
+  if (mu_z <= 0.0) return forward_flight_inflow(ct, mu_x, mu_z);
   const double w = axial_weight(mu_x, hover_inflow(ct));
-  return w * axial_inflow(ct, mu_z) + (1.0 - w) * forward;
+  const double axial = w > 0.0 ? axial_regions(level_flight_inflow(ct, mu_x), mu_z) : 0.0;
+  if (w >= 1.0) return axial;
+  return w * axial + (1.0 - w) * forward_flight_inflow(ct, mu_x, mu_z);
 }
 
 GlauertInflow glauert_inflow(double lambda_0, double mu_x, double mu_z) {

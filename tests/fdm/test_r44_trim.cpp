@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "fdm/piston_engine.h"
 #include "fdm/trim.h"
 #include "fdm/units.h"
 #include "fdm/vehicle_reader.h"
@@ -34,6 +35,7 @@ fdm::TrimResult level(double tas_mps, double track_deg = 0.0, double climb_mps =
   t.tas_mps = tas_mps;
   t.climb_mps = climb_mps;
   t.track_rad = track_deg * fdm::units::deg_rad;
+  t.controls.mixture = fdm::PistonEngine::best_power_mixture(1.225);  // leaned as the CLI's trim (ISA sea level)
   return fdm::trim(*r44(), in_the_air(), t);
 }
 
@@ -66,20 +68,37 @@ TEST(R44Trim, PowerRequiredHasItsBucketBetween45And75Knots) {
   EXPECT_LE(best_kt, 75.0);
 }
 
-// NOT MET (issue 5): level flight at 110 KTAS needs 219 hp (main 213, tail 6) against the 205 hp
-// continuous rating. The estimated drag area (0.64 m^2) and the profile power (1 + 3 mu^2 with a
-// drag rising with the mean blade angle) are not tuned to meet it; see docs/r44.md.
-TEST(R44Trim, DISABLED_LevelFlightAt110KnotsWithinTheContinuousRating) {
+TEST(R44Trim, LevelFlightAt110KnotsWithinTheContinuousRating) {
+  // The published cruise (refdata cruise_speed 110 kt at 15 US gal/h) within the 205 hp continuous
+  // rating: the model needs 183 hp (docs/r44.md has the breakdown), so the bound has the margin of
+  // the transmission's and accessories' few percent, which the model leaves out.
   const fdm::TrimResult r = level(110.0 * kt_mps);
   ASSERT_TRUE(r.converged) << r.failure;
   EXPECT_LE(total_power_W(r), 205.0 * kHp);
 }
 
-TEST(R44Trim, SidewardRearwardClimbAndDescent) {
-  for (double track : {90.0, -90.0, 180.0}) {
-    const fdm::TrimResult r = level(10.0 * kt_mps, track);
-    EXPECT_TRUE(r.converged) << track << ": " << r.failure;
+TEST(R44Trim, TrimsToTheNeverExceedSpeed) {
+  // Level flight to V_NE (130 kt) needs more than the 225 hp takeoff rating at 130 kt (the
+  // derating is a manifold pressure the pilot keeps; the O-540 gives more at full throttle), so
+  // V_NE is flown in a descent at the ratings: at 1000 ft/min the power is within 205 hp.
+  for (double kt : {120.0, 130.0}) {
+    const fdm::TrimResult r = level(kt * kt_mps);
+    EXPECT_TRUE(r.converged) << kt << " kt: " << r.failure;
   }
+  const fdm::TrimResult d = level(130.0 * kt_mps, 0.0, -1000.0 * kFpm);
+  ASSERT_TRUE(d.converged) << d.failure;
+  EXPECT_LE(total_power_W(d), 205.0 * kHp);
+}
+
+TEST(R44Trim, SidewardRearwardClimbAndDescent) {
+  // Sideward either way and rearward up to 30 kt (the R44's sideward and rearward limit is 17 kt
+  // of wind for hover control; beyond that the trim must still exist). 20 kt to the right is where
+  // the roll attitude changes sign: the fuselage's side force and the inflow model once jumped there.
+  for (double track : {90.0, -90.0, 180.0})
+    for (double kt : {5.0, 10.0, 17.0, 20.0, 30.0}) {
+      const fdm::TrimResult r = level(kt * kt_mps, track);
+      EXPECT_TRUE(r.converged) << track << " deg, " << kt << " kt: " << r.failure;
+    }
   for (double climb_fpm : {500.0, -500.0}) {
     const fdm::TrimResult r = level(60.0 * kt_mps, 0.0, climb_fpm * kFpm);
     EXPECT_TRUE(r.converged) << climb_fpm << ": " << r.failure;

@@ -102,6 +102,26 @@ TEST(RotorInflow, ContinuousFromHoverToForwardFlightInDescent) {
     EXPECT_LT(largest_step(0.0, 4.0 * lh, descent * lh, descent * lh), 0.01 * lh) << descent;
 }
 
+TEST(RotorInflow, ContinuousFromClimbToDescentAtEveryEdgewiseSpeed) {
+  // Through mu_z = 0 where the vortex ring model starts, at edgewise speeds where it holds alone
+  // (0.5 lambda_h) and where it is blended into (2.90) (1 and 1.5 lambda_h). Before the axial
+  // model was scaled by the level-flight inflow it jumped there by 0.2 lambda_h at mu_x = lambda_h.
+  const double lh = std::sqrt(kCt / 2.0);
+  for (double edgewise : {0.5, 1.0, 1.5})
+    EXPECT_LT(largest_step(edgewise * lh, edgewise * lh, -lh, lh), 0.01 * lh) << edgewise;
+}
+
+TEST(RotorInflow, LevelFlightInflowIsTheRootOfMomentumTheory) {
+  // The closed form solves (2.90) at mu_z = 0 (to rounding), and is lambda_h in hover.
+  const double lh = std::sqrt(kCt / 2.0);
+  EXPECT_NEAR(level_flight_inflow(kCt, 0.0), lh, 1e-15);
+  for (double mu_x : {0.01, 0.05, 0.3}) {
+    const double l = level_flight_inflow(kCt, mu_x);
+    EXPECT_NEAR(2.0 * l * std::sqrt(mu_x * mu_x + l * l), kCt, 1e-15) << mu_x;
+    EXPECT_NEAR(l, forward_flight_inflow(kCt, mu_x, 0.0), 1e-12) << mu_x;
+  }
+}
+
 TEST(RotorInflow, HighSpeedLimitIsGlauert) {
   // lambda_i -> C_T / (2 mu) for mu >> lambda (Glauert's high-speed approximation), to 1 %
   // at mu = 0.3 where (mu_z - lambda)^2 / mu^2 is about 1e-3.

@@ -30,7 +30,19 @@
          disc, the low end of the 0.007-0.02 of light helicopters in Leishman, Principles of Helicopter
          Aerodynamics, 2nd ed., sec. 5.4); vertical drag area about 5 m2 (plan area of cabin and tail boom,
          ~ 8 m2, times a bluff-body coefficient ~ 0.6); side area about 6 m2. Reference area 1 m2, so the
-         coefficients are drag areas. No lift and no moment tables: not known, and small beside the rotor. -->
+         coefficients are drag areas. Prouty (Helicopter Performance, Stability and Control, table 4.3) gives
+         5.0 ft2 = 0.46 m2 for the OH-6A at 2550 lb, a famously clean four-seat helicopter, and advises adding
+         20 % to any estimate: 0.56 m2; the R44's exposed mast, skids and cabin shape put it above that.
+         The drag against alpha is the crossflow form f(alpha) = f0 + (f90 - f0) sin^2 alpha (the flow
+         across the body adds its normal drag as sin^2), tabulated every 2.5 deg near 0 where cruise flies
+         (alpha -4 to -7 deg), so that the linear interpolation stays within 0.002 m2 of it (30 deg steps
+         overestimated the cruise drag by a quarter: 0.82 m2 at -5 deg against 0.67).
+         Side force: the same crossflow on the side area, its part across the flow,
+         C_Y = -6 sin(beta) |sin(beta)| cos(beta) m2. It vanishes at beta = 90 deg, where all of the
+         crossflow force is along the flow: there the drag (alpha is then +-90 deg) is 5 m2, the vertical
+         area standing in for the side area; a side force there would act across a flow whose alpha is
+         undefined, and flipped up or down as the roll attitude crossed zero (no trim in sideward flight).
+         No lift and no moment tables: not known, and small beside the rotor. -->
     <fuselage>
       <reference_point unit="m">0 0 0</reference_point>
       <reference_area unit="m2">1</reference_area>
@@ -38,26 +50,57 @@
       <drag_coefficient>
         <table x="alpha" x_unit="deg">
           -90 5.0
-          -60 3.9
-          -30 1.7
+          -75 4.708
+          -60 3.91
+          -45 2.82
+          -30 1.73
+          -20 1.15
+          -15 0.932
+          -10 0.771
+          -7.5 0.714
+          -5 0.673
+          -2.5 0.648
             0 0.64
-           30 1.7
-           60 3.9
+          2.5 0.648
+            5 0.673
+          7.5 0.714
+           10 0.771
+           15 0.932
+           20 1.15
+           30 1.73
+           45 2.82
+           60 3.91
+           75 4.708
            90 5.0
         </table>
       </drag_coefficient>
       <side_force_coefficient>
         <table x="beta" x_unit="deg">
-          -90 6.0
-          -45 3.0
+          -90 0.0
+          -75 1.449
+          -60 2.25
+          -45 2.121
+          -30 1.299
+          -20 0.66
+          -15 0.388
+          -10 0.178
+           -5 0.045
             0 0.0
-           45 -3.0
-           90 -6.0
+            5 -0.045
+           10 -0.178
+           15 -0.388
+           20 -0.66
+           30 -1.299
+           45 -2.121
+           60 -2.25
+           75 -1.449
+           90 0.0
         </table>
       </side_force_coefficient>
     </fuselage>
     <!-- Horizontal stabilizer: ESTIMATE, 0.55 m2 at the tail (5.3 m aft), lift slope 3.5 /rad (aspect ratio
-         ~ 4) to a stall at 15 deg; no incidence. Rotor wake on the tail is not modelled. -->
+         ~ 4) to a stall at 15 deg; no incidence. Rotor wake on the tail is not modelled. Drag: 0.01 plus the
+         induced drag C_L^2 / (pi e A), e = 0.8, A = 4, to the stall; beyond it a flat plate, 1.2 sin^2 alpha. -->
     <horizontal_stabilizer>
       <aerodynamic_centre unit="m">-5.3 0 -0.3</aerodynamic_centre>
       <area unit="m2">0.55</area>
@@ -72,12 +115,25 @@
       <drag_coefficient>
         <table x="alpha" x_unit="deg">
           -90 1.2
+          -60 0.9
+          -45 0.6
+          -30 0.3
+          -15 0.0942
+          -10 0.0474
+           -5 0.0194
             0 0.01
+            5 0.0194
+           10 0.0474
+           15 0.0942
+           30 0.3
+           45 0.6
+           60 0.9
            90 1.2
         </table>
       </drag_coefficient>
     </horizontal_stabilizer>
-    <!-- Vertical fin (upper and lower): ESTIMATE, 0.6 m2 at the tail, side force slope 3 /rad, stall at 15 deg. -->
+    <!-- Vertical fin (upper and lower): ESTIMATE, 0.6 m2 at the tail, side force slope 3 /rad, stall at 15 deg.
+         Drag as the horizontal one's, with the aspect ratio of that slope, 2 pi A / (A + 2) = 3: A = 1.8. -->
     <vertical_stabilizer>
       <aerodynamic_centre unit="m">-5.6 0 -0.5</aerodynamic_centre>
       <area unit="m2">0.6</area>
@@ -92,7 +148,19 @@
       <drag_coefficient>
         <table x="beta" x_unit="deg">
           -90 1.2
+          -60 0.9
+          -45 0.6
+          -30 0.3
+          -15 0.148
+          -10 0.0713
+           -5 0.0253
             0 0.01
+            5 0.0253
+           10 0.0713
+           15 0.148
+           30 0.3
+           45 0.6
+           60 0.9
            90 1.2
         </table>
       </drag_coefficient>

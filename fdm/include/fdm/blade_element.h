@@ -20,11 +20,13 @@
 //    the body rate p enters with the sign of the rotation direction (d = +1 counter-clockwise seen
 //    from above, -1 clockwise), q the same for both, in beta_0, beta_1c and beta_1s.
 //  - The torque: (2.159)-(2.162) are replaced by the energy balance in the tip-path plane,
-//    C_Q = (kappa lambda_0 - mu_z + mu beta_1c) C_T + sigma delta / 8 (1 + 3 mu^2), with the
+//    C_Q = (kappa lambda_0 - mu_z + mu beta_1c) C_T + sigma delta / 8 (1 + mu^2), with the
 //    inflow relative to the tip-path plane (lambda_TPP = lambda - mu beta_1c), the induced-power
-//    factor kappa for the non-ideal wake, and the profile power with its in-plane H force
-//    (sigma delta mu / 4): Leishman, Principles of Helicopter Aerodynamics, 2nd ed., ch. 5 (power in
-//    forward flight), Johnson, Helicopter Theory, ch. 5.
+//    factor kappa for the non-ideal wake, and the profile drag's torque (2.155). The profile drag's
+//    in-plane H force (sigma delta mu / 4) acts on the hub; the thrust's tilt overcomes it, so the
+//    propulsive term carries its power (sigma delta mu^2 / 4), and the profile power in all is the
+//    classic sigma delta / 8 (1 + 3 mu^2): Leishman, Principles of Helicopter Aerodynamics, 2nd ed.,
+//    ch. 5 (power in forward flight), Johnson, Helicopter Theory, ch. 5.
 //  - The profile drag (2.98) reads delta_0 + delta_2 C_T^2; with C_T ~ 0.003 the second term is
 //    negligible for any reasonable delta_2. We read it as a polynomial in the blade's mean angle of
 //    attack alpha_m = 6 C_T / (sigma a): delta = delta_0 + delta_1 alpha_m + delta_2 alpha_m^2.

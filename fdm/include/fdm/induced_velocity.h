@@ -20,7 +20,11 @@
 // them merge. There the axial model holds alone, up to 0.75 lambda_h, and is blended into (2.90)
 // by a smoothstep that reaches (2.90) alone at 2 lambda_h (an engineering choice: the vortex ring
 // disappears once the edgewise speed is about twice the hover induced velocity, Leishman,
-// Principles of Helicopter Aerodynamics, 2nd ed., sec. 2.14).
+// Principles of Helicopter Aerodynamics, 2nd ed., sec. 2.14). With edgewise speed the axial
+// model's pieces are scaled by the inflow of level flight at that speed, (2.90) at mu_z = 0, in
+// place of lambda_h: both models then agree at mu_z = 0, so the inflow is continuous from climb to
+// descent at any edgewise speed (scaled by lambda_h, the axial model jumped to the hover inflow at
+// the first sign of descent, a fifth of lambda_h at mu_x = lambda_h; no trim in sideward flight).
 // Negative thrust is the mirror image: lambda_i(-C_T, mu_x, mu_z) = -lambda_i(C_T, mu_x, -mu_z).
 
 namespace fdm::rotor {
@@ -29,6 +33,8 @@ namespace fdm::rotor {
 double hover_inflow(double thrust_coefficient);
 /// Axial flight (climb, vortex ring, windmill brake), C_T >= 0.
 double axial_inflow(double thrust_coefficient, double mu_z);
+/// (2.90) at mu_z = 0 in closed form, C_T >= 0: lambda^2 = (sqrt(mu_x^4 + 4 lambda_h^4) - mu_x^2) / 2.
+double level_flight_inflow(double thrust_coefficient, double mu_x);
 /// (2.90) alone, C_T >= 0: the largest root of 2 lambda sqrt(mu_x^2 + (mu_z - lambda)^2) = C_T.
 double forward_flight_inflow(double thrust_coefficient, double mu_x, double mu_z);
 /// The uniform inflow for any flight state and thrust (the regions combined as above).
