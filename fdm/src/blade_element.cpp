@@ -115,8 +115,15 @@ ThrustInflow solve_thrust_and_inflow(const BladeParameters& b, BladeInputs in) {
   in.lambda_0 = 0.0;
   const double c0 = thrust_coefficient(b, in), c1 = thrust_coefficient_slope(b);
   const double mu = std::min(in.mu, kMaxMu);
-  if (in.mu_z <= 0.0 && c0 > 0.0) return solve_without_descent(c0, c1, mu, in.mu_z);
-  auto residual = [&](double l) { return l - uniform_inflow(c0 + c1 * l, mu, in.mu_z); };
+  const double ge = in.ground_effect;
+  if (in.mu_z <= 0.0 && c0 > 0.0) {
+    // In ground effect the inflow is ge times the free-air inflow m of the same thrust: solved in m,
+    // the thrust's slope in m is ge c1 (the same convex problem).
+    ThrustInflow t = solve_without_descent(c0, ge * c1, mu, in.mu_z);
+    t.lambda_0 *= ge;
+    return t;
+  }
+  auto residual = [&](double l) { return l - ge * uniform_inflow(c0 + c1 * l, mu, in.mu_z); };
   double a = 0.0, fa = residual(a);
   if (fa == 0.0) return {c0, 0.0};
   double z = -fa, fz = residual(z);  // the inflow at lambda_0 = 0: the other end of the bracket
@@ -140,6 +147,15 @@ ThrustInflow solve_thrust_and_inflow(const BladeParameters& b, BladeInputs in) {
   }
   l = std::abs(fz) < std::abs(fa) ? z : a;
   return {c0 + c1 * l, l};
+}
+
+double ground_effect_factor(double z_over_r, double mu, double lambda_0) {
+  // Far from the ground ((R / 4z)^2 < 0.001, or no ground: an infinite or NaN height), or no
+  // downwash to cushion: none.
+  if (!(z_over_r < 8.0) || !(lambda_0 > 0.0)) return 1.0;
+  const double g = 1.0 / (4.0 * std::max(z_over_r, 0.5));
+  const double edgewise = mu / lambda_0;
+  return 1.0 - g * g / (1.0 + edgewise * edgewise);
 }
 
 double profile_drag(const BladeParameters& b, double ct) {

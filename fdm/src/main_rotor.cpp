@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "fdm/induced_velocity.h"
 #include "fdm/rotor_frames.h"
+#include "fdm/terrain.h"
 
 namespace fdm {
 namespace {
@@ -30,6 +32,12 @@ MainRotor::MainRotor(const MainRotorParameters& p) : p_(p) {
   const double r2 = p_.blades.radius_m * p_.blades.radius_m;
   lock_per_density_ = p_.blades.lift_slope_per_rad * p_.blades.chord_m * r2 * r2 / p_.blade_flap_inertia_kgm2;
   rotor_from_body_ = rotor::rotor_from_body(p_.shaft_tilt_rad);
+}
+
+double MainRotor::hub_height_m(const FlightConditions& c) const {
+  if (c.terrain == nullptr) return std::numeric_limits<double>::infinity();
+  const Geodetic hub = geodetic_at_offset(c, c.T_body_from_ned.transpose() * p_.hub_body_m);
+  return hub.height_m - c.terrain->at(hub).elevation_m;
 }
 
 double MainRotor::root_pitch_rad(double collective) const {
@@ -66,7 +74,10 @@ MainRotorOutput MainRotor::evaluate(const FlightConditions& c, double omega) con
   in.p_bar = w_cw.x() / omega;
   in.q_bar = w_cw.y() / omega;
   in.weight_term = kG0 * p_.blade_first_moment_kgm / (p_.blade_flap_inertia_kgm2 * omega * omega);
-  const rotor::ThrustInflow ti = rotor::solve_thrust_and_inflow(b, in);
+  rotor::ThrustInflow ti = rotor::solve_thrust_and_inflow(b, in);
+  // Near the ground: the factor from the inflow out of ground effect, then the solution again.
+  in.ground_effect = rotor::ground_effect_factor(hub_height_m(c) / blades.radius_m, in.mu, ti.lambda_0);
+  if (in.ground_effect < 1.0) ti = rotor::solve_thrust_and_inflow(b, in);
   in.lambda_0 = ti.lambda_0;
   in.lambda_1c = rotor::glauert_inflow(ti.lambda_0, in.mu, in.mu_z).lambda_1c;
   o.flapping = rotor::flapping(b, in);

@@ -72,6 +72,7 @@ struct BladeInputs {
   double lambda_1c = 0.0;    // Glauert's longitudinal inflow gradient
   double p_bar = 0.0, q_bar = 0.0;  // p_cw / Omega, q_cw / Omega
   double weight_term = 0.0;  // g S_B / (J_B Omega^2)
+  double ground_effect = 1.0;  // the induced velocity's factor near the ground (1: out of ground effect)
 };
 
 struct Flapping {
@@ -83,10 +84,17 @@ struct Flapping {
 double thrust_coefficient(const BladeParameters& b, const BladeInputs& in);
 double thrust_coefficient_slope(const BladeParameters& b);  // c1 = dC_T / dlambda_0 < 0
 Flapping flapping(const BladeParameters& b, const BladeInputs& in);
+/// Cheeseman and Bennett's ground effect (ARC R&M 3021, 1955; Leishman, Principles of Helicopter
+/// Aerodynamics, 2nd ed., sec. 13.2): the rotor's image below the ground, a source, slows its inflow
+/// by k = 1 - (R / 4z)^2 / (1 + (mu / lambda_0)^2) at hub height z; at constant thrust the induced
+/// power falls by that factor, at constant power the thrust rises by 1 / k. Held at z >= R / 2
+/// (the source model fails as z nears R / 4, below any skid height); 1 above 8 R.
+double ground_effect_factor(double height_over_radius, double mu, double lambda_0);
 /// The thrust and the uniform inflow that agree with each other: lambda_0 = uniform_inflow(C_T(lambda_0))
 /// (induced_velocity.h), C_T linear in lambda_0. lambda_0 - uniform_inflow(C_T(lambda_0)) increases
 /// strictly (C_T falls as lambda_0 grows), so the root is unique; it is bracketed by 0 and the
 /// inflow at lambda_0 = 0 and found by the Illinois variant of regula falsi (at most 60 steps).
+/// In ground effect the inflow is in.ground_effect times uniform_inflow.
 struct ThrustInflow {
   double thrust_coefficient = 0.0;
   double lambda_0 = 0.0;

@@ -7,7 +7,8 @@
 // the spec assumes: with a teetering rotor (no hinge offset) the tilt of the thrust with the disc is
 // the only way the rotor makes a moment about the hub, so without it cyclic would not control
 // attitude. The profile drag's in-plane H force acts aft in control-wind axes. The blades' flapping
-// is quasi-steady (the spec's first-harmonic solution at every instant).
+// is quasi-steady (the spec's first-harmonic solution at every instant). Near the ground the inflow
+// is slowed by Cheeseman and Bennett's factor (blade_element.h).
 #include <Eigen/Core>
 
 #include "fdm/blade_element.h"
@@ -51,6 +52,8 @@ class MainRotor {
   MainRotorOutput evaluate(const FlightConditions& c, double omega_rad_s) const;
   /// Blade pitch at the root for Controls::collective (0..1).
   double root_pitch_rad(double collective) const;
+  /// The hub's height above the terrain below it (infinite without terrain): the ground effect's z.
+  double hub_height_m(const FlightConditions& c) const;
 
  private:
   MainRotorParameters p_;
