@@ -86,13 +86,26 @@ namespace {
 
 // Climb, hover and forward flight without descent, positive thrust: (2.90) holds alone, so the
 // thrust and the inflow solve together as one equation, h(l) = 2 l sqrt(mu^2 + (l - mu_z)^2) -
-// (c0 + c1 l) = 0, increasing and convex for l >= 0 >= mu_z. Newton from an upper bound of the
-// inflow at c0 (the thrust only falls as l grows) descends monotonically onto the root; a bisection guard
-// keeps it in [0, upper]. Typically 5 steps instead of the general path's nested iterations.
+// (c0 + c1 l) = 0, increasing and convex for l >= 0 >= mu_z. Newton from an upper bound of the root
+// descends monotonically onto it; a bisection guard keeps it in [0, upper].
+// The upper bound: for a unit (a, b) >= 0, sqrt(mu^2 + d^2) >= a mu + b d (Cauchy-Schwarz; d =
+// l - mu_z >= 0), so h(l) >= q(l) = 2 b l^2 + (2 (a mu - b mu_z) - c1) l - c0, increasing for l >= 0,
+// and the root of q is at or above that of h, for any such (a, b). The nearer (a, b) is to the
+// direction of (mu, l - mu_z) at the root, the nearer the bound: along (mu, -mu_z) q is h itself in
+// hover and axial climb; then along (mu, l_1 - mu_z) with that first bound l_1 it is within 1e-4 or
+// so of the root in forward flight too. From there one or two Newton steps reach the root (three
+// to five from the cruder sqrt(c0 / 2), c0 / (2 mu); the bench's hover and cruise steps).
+double quadratic_bound(double c0, double c1, double mu, double mu_z, double a, double b) {
+  const double q1 = 2.0 * (a * mu - b * mu_z) - c1, q2 = 2.0 * b;
+  return 2.0 * c0 / (q1 + std::sqrt(q1 * q1 + 4.0 * q2 * c0));  // q's positive root, without cancellation
+}
+
 ThrustInflow solve_without_descent(double c0, double c1, double mu, double mu_z) {
-  // An upper bound of the root as in forward_flight_inflow (the thrust there is at most c0).
-  double lo = 0.0, hi = std::sqrt(c0 / 2.0);
-  if (mu > 0.0) hi = std::min(hi, c0 / (2.0 * mu));
+  const double n = std::sqrt(mu * mu + mu_z * mu_z);
+  const double first = n > 0.0 ? quadratic_bound(c0, c1, mu, mu_z, mu / n, -mu_z / n)
+                               : quadratic_bound(c0, c1, mu, mu_z, 0.0, 1.0);
+  const double d1 = first - mu_z, n1 = std::sqrt(mu * mu + d1 * d1);  // d1 > 0: c0 > 0 here
+  double lo = 0.0, hi = std::min(first, quadratic_bound(c0, c1, mu, mu_z, mu / n1, d1 / n1));
   double l = hi;
   constexpr int kMaxSteps = 60;
   for (int k = 0; k < kMaxSteps; ++k) {
