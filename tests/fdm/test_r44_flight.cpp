@@ -146,14 +146,14 @@ TEST(R44Flight, StandsOnItsSkidsWithoutBouncingOrSliding) {
 
 TEST(R44Flight, LiftsOffAtTheHoverCollective) {
   // The collective raised at 0.05 per second with the hover's cyclic and pedals: the skids leave
-  // the ground when the thrust carries the weight, at the hover trim's collective (out of ground
-  // effect, which the model does not have) within the 0.05 the rotor's inflow lag and the ramp allow.
-  fdm::Environment air;
-  air.terrain = nullptr;
+  // the ground when the thrust carries the weight, at the collective of a hover in ground effect
+  // with the skids just clear (the centre of mass 1.25 m up at touchdown, here 1.30 m) within the
+  // 0.05 the ramp and the skids' spring allow.
   fdm::TrimTarget t;
+  t.position.height_m = 1.30;
   t.tas_mps = 0.0;
   t.climb_mps = 0.0;
-  const fdm::TrimResult hover = fdm::trim(*r44(), air, t);
+  const fdm::TrimResult hover = fdm::trim(*r44(), fdm::Environment{}, t);
   ASSERT_TRUE(hover.converged) << hover.failure;
 
   fdm::Simulation sim(r44(), fdm::Environment{}, on_the_ground(), kStep);
