@@ -27,15 +27,18 @@ vec3 skyColour(vec3 dir, vec3 sun, vec3 up, bool withSun) {
     return mix(c, u_groundHaze, smoothstep(0.0, -0.06, e));
 }
 
-// Distance fog towards the horizon colour of the view direction (eye space).
-vec3 applyFog(vec3 colour, vec3 eyePos) {
+// Distance fog towards the horizon colour of the view direction (eye space): the colour in rgb,
+// the transmittance in a. Computed per vertex: both change slowly across a triangle on screen
+// (near ones are clear, far ones small), and the sky colour's powers per pixel cost a fifth of
+// llvmpipe's frame at 1280 x 720.
+vec4 fogAt(vec3 eyePos) {
     float d = length(eyePos);
     vec3 dir = eyePos / max(d, 1e-3);
     vec3 level = normalize(dir - u_upEye * dot(dir, u_upEye) + u_upEye * 0.02);
-    vec3 fogColour = skyColour(level, u_sunEye, u_upEye, false);
-    float f = exp(-d * u_fogDensity);
-    return mix(fogColour, colour, f);
+    return vec4(skyColour(level, u_sunEye, u_upEye, false), exp(-d * u_fogDensity));
 }
+
+vec3 applyFog(vec3 colour, vec4 fog) { return mix(fog.rgb, colour, fog.a); }
 
 // Sun (Lambert) and sky (hemisphere) light on an albedo, eye space.
 vec3 lit(vec3 albedo, vec3 n) {

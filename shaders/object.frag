@@ -1,6 +1,7 @@
 #version 120
 varying vec3 v_eyePos;
 varying vec3 v_normal;
+varying vec4 v_fog;
 varying vec4 v_colour;
 varying vec2 v_noiseUv;
 uniform float u_noiseAmount;  // 0: plain paint; 1: weathered paving
@@ -17,10 +18,12 @@ void main() {
     vec3 n = normalize(v_normal);
     if (!gl_FrontFacing) n = -n;
     vec3 c = lit(albedo, n);
-    // A little specular sheen for painted metal and glass.
-    vec3 v = normalize(-v_eyePos);
-    vec3 h = normalize(v + u_sunEye);
-    c += u_sunColour * 0.3 * pow(max(dot(n, h), 0.0), 40.0) * u_shininess;
+    if (u_shininess > 0.0) {
+        // A little specular sheen for painted metal and glass.
+        vec3 v = normalize(-v_eyePos);
+        vec3 h = normalize(v + u_sunEye);
+        c += u_sunColour * 0.3 * pow(max(dot(n, h), 0.0), 40.0) * u_shininess;
+    }
     c = mix(c, albedo * (1.0 + 2.0 * u_night), u_emissive);
-    gl_FragColor = vec4(toDisplay(applyFog(c, v_eyePos)), v_colour.a);
+    gl_FragColor = vec4(toDisplay(applyFog(c, v_fog)), v_colour.a);
 }

@@ -1,6 +1,7 @@
 #version 120
 varying vec3 v_eyePos;
 varying vec3 v_normal;
+varying vec4 v_fog;
 varying vec4 v_cover;
 varying float v_airfield;
 varying vec2 v_world;
@@ -28,21 +29,26 @@ vec3 fieldColour(vec2 w, vec4 mid, float dist) {
     return mix(vec3(0.20, 0.28, 0.12), crop, smoothstep(1.5, 5.0, edge));
 }
 
+// Each cover's work only where it shows: llvmpipe skips a branch no pixel of a block takes.
 void main() {
     vec2 w = v_world;
     float dist = length(v_eyePos);
     vec4 macro = texture2D(u_noise, w / 9000.0);
     vec4 mid = texture2D(u_noise, w / 700.0);
     vec4 fine = texture2D(u_noise, w / 40.0);
-    vec4 close = texture2D(u_noise, w / 3.0);
     float nearF = 1.0 - smoothstep(30.0, 300.0, dist);
+    float closeA = 0.5;
+    if (nearF > 0.0) closeA = texture2D(u_noise, w / 3.0).a;
 
     // Meadow grass, varying over kilometres and metres.
     vec3 grass = mix(vec3(0.25, 0.34, 0.14), vec3(0.36, 0.40, 0.19), macro.g);
-    grass *= 0.86 + 0.28 * mid.b + 0.2 * (fine.a - 0.5) + nearF * 0.25 * (close.a - 0.5);
-    // Mown airfield grass: lighter, with mowing stripes 6 m wide along x.
-    vec3 mown = vec3(0.29, 0.40, 0.16) * (0.97 + 0.05 * step(0.5, fract(w.y / 12.0)) + 0.2 * (fine.b - 0.5) + nearF * 0.2 * (close.a - 0.5));
-    vec3 albedo = mix(grass, mown, smoothstep(0.3, 0.9, v_airfield));
+    grass *= 0.86 + 0.28 * mid.b + 0.2 * (fine.a - 0.5) + nearF * 0.25 * (closeA - 0.5);
+    vec3 albedo = grass;
+    if (v_airfield > 0.3) {
+        // Mown airfield grass: lighter, with mowing stripes 6 m wide along x.
+        vec3 mown = vec3(0.29, 0.40, 0.16) * (0.97 + 0.05 * step(0.5, fract(w.y / 12.0)) + 0.2 * (fine.b - 0.5) + nearF * 0.2 * (closeA - 0.5));
+        albedo = mix(grass, mown, smoothstep(0.3, 0.9, v_airfield));
+    }
 
     float jitter = (mid.b - 0.5) * 0.7 + (fine.g - 0.5) * 0.35;
     float wField = smoothstep(0.40, 0.60, v_cover.g + jitter);
@@ -50,14 +56,18 @@ void main() {
     float wRock = smoothstep(0.35, 0.65, v_cover.b + jitter);
     float wWater = smoothstep(0.45, 0.55, v_cover.a + jitter * 0.3);
 
-    albedo = mix(albedo, fieldColour(w, mid, dist), wField);
-    // Forest: dark crowns with bright and shadowed clumps.
-    vec4 crowns = texture2D(u_noise, w / 7.0);
-    float canopy = mix(0.5, crowns.a * crowns.b * 1.6, 1.0 - smoothstep(200.0, 1500.0, dist));
-    vec3 forest = vec3(0.08, 0.16, 0.06) * (0.55 + 0.8 * canopy + 0.3 * mid.g);
-    albedo = mix(albedo, forest, wForest);
-    vec3 rock = mix(vec3(0.42, 0.40, 0.37), vec3(0.58, 0.55, 0.50), fine.g) * (0.8 + 0.35 * mid.a);
-    albedo = mix(albedo, rock, wRock);
+    if (wField > 0.0) albedo = mix(albedo, fieldColour(w, mid, dist), wField);
+    if (wForest > 0.0) {
+        // Forest: dark crowns with bright and shadowed clumps.
+        vec4 crowns = texture2D(u_noise, w / 7.0);
+        float canopy = mix(0.5, crowns.a * crowns.b * 1.6, 1.0 - smoothstep(200.0, 1500.0, dist));
+        vec3 forest = vec3(0.08, 0.16, 0.06) * (0.55 + 0.8 * canopy + 0.3 * mid.g);
+        albedo = mix(albedo, forest, wForest);
+    }
+    if (wRock > 0.0) {
+        vec3 rock = mix(vec3(0.42, 0.40, 0.37), vec3(0.58, 0.55, 0.50), fine.g) * (0.8 + 0.35 * mid.a);
+        albedo = mix(albedo, rock, wRock);
+    }
 
     vec3 n = normalize(v_normal);
     vec3 c = lit(albedo, n);
@@ -73,5 +83,5 @@ void main() {
         water += u_sunColour * pow(max(dot(refl, u_sunEye), 0.0), 300.0) * 2.0;
         c = mix(c, water, wWater);
     }
-    gl_FragColor = vec4(toDisplay(applyFog(c, v_eyePos)), 1.0);
+    gl_FragColor = vec4(toDisplay(applyFog(c, v_fog)), 1.0);
 }

@@ -3,6 +3,9 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdlib>
+
+#include <sys/resource.h>
 
 #include "render/offscreen_renderer.h"
 #include "render/scenario_state.h"
@@ -18,12 +21,28 @@ fdm::rt::Snapshot threshold(const fdm::HeightfieldTerrain& t) {
   return render::placed_snapshot(t, rw.centre_en_m - (0.5 * rw.length_m - 10.0) * along, 1.33, 92.0, 2.1);
 }
 
+// FLIGHTSIM_BENCH_SHADERS: another shader folder (to weigh a shader's cost against a trivial one).
+scene::SceneOptions options() {
+  scene::SceneOptions o;
+  if (const char* dir = std::getenv("FLIGHTSIM_BENCH_SHADERS")) o.shader_dir = dir;
+  if (std::getenv("FLIGHTSIM_BENCH_NO_TREES")) o.trees = false;
+  return o;
+}
+
 struct World {
-  scene::Scene scene;
+  scene::Scene scene{options()};
   render::OffscreenRenderer renderer{1280, 720};
   // The C172 on the threshold of runway 09, as data/scenarios/c172/runway.xml places it.
   fdm::rt::Snapshot snapshot = threshold(scene.terrain());
 };
+
+// CPU time of the whole process (this thread and llvmpipe's), user plus system [s].
+double process_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return s(u.ru_utime) + s(u.ru_stime);
+}
 
 World& world() {
   static World w;
@@ -36,12 +55,15 @@ void frames(benchmark::State& state, scene::View view) {
   r.view = view;
   w.renderer.draw(w.scene, w.snapshot, r);  // first frame: shader compile and JIT
   int k = 0;
+  const double cpu0 = process_cpu_s();
   for (auto _ : state) {
     r.view_parameters.cockpit_yaw_deg = (k % 10) * 0.5;
     r.view_parameters.chase_distance_m = 16.0 + (k % 10) * 0.1;
     ++k;
     w.renderer.draw(w.scene, w.snapshot, r);
   }
+  // CPU time per frame: on a shared machine the wall time depends on the others' load, this less.
+  state.counters["cpu_ms"] = 1e3 * (process_cpu_s() - cpu0) / static_cast<double>(state.iterations());
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 

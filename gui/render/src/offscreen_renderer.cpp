@@ -45,6 +45,7 @@ scene::FrameCamera OffscreenRenderer::draw(scene::Scene& scene, const fdm::rt::S
   cam->setViewMatrix(fc.view);
   cam->setProjectionMatrix(fc.projection);
   cam->setCullMask(fc.cull_mask);
+  cam->setLODScale(fc.lod_scale);
   if (checked_ != &scene) {
     scene.shaders().check(*cam->getGraphicsContext()->getState());
     checked_ = &scene;

@@ -7,6 +7,7 @@
 
 #include <osgDB/WriteFile>
 
+#include "fdm/scenario.h"
 #include "flightsim/paths.h"
 #include "render/offscreen_renderer.h"
 #include "render/render_options.h"
@@ -27,6 +28,8 @@ int main(int argc, char** argv) {
     scene::SceneOptions options;
     options.shader_dir = paths::find_resources().shader_dir();  // installed or in the build tree
     scene::Scene world(options);
+    // The scenario's aircraft (a recording is drawn as the default aircraft: it names no folder).
+    if (o.replay.empty()) world.set_aircraft(fdm::load_scenario(o.scenario).vehicle_file.parent_path());
     const fdm::rt::Snapshot s = o.replay.empty()
                                     ? render::run_scenario_to(o.scenario, o.at_time_s, world.shared_terrain())
                                     : render::replay_snapshot_at(o.replay, o.at_time_s, std::cerr);

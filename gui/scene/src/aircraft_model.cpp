@@ -3,9 +3,6 @@
 #include <cmath>
 #include <numbers>
 
-#include <osg/BlendFunc>
-#include <osg/CullFace>
-#include <osg/Depth>
 #include <osg/Geode>
 
 #include "aircraft_shapes.h"
@@ -27,19 +24,8 @@ constexpr Station kStations[] = {{1.86f, 0.26f, -0.22f, 0.28f}, {1.60f, 0.46f, -
                                  {-1.45f, 0.48f, -0.80f, 0.40f}, {-2.60f, 0.32f, -0.64f, 0.22f}, {-4.40f, 0.16f, -0.54f, -0.06f},
                                  {-5.80f, 0.05f, -0.50f, -0.32f}};
 
-std::vector<osg::Vec3> fuselage_ring(const Station& s, int n) {
-  std::vector<osg::Vec3> ring;
-  const float mid = 0.5f * (s.top + s.bottom), hh = 0.5f * (s.bottom - s.top);
-  for (int m = 0; m < n; ++m) {
-    const double a = 2.0 * std::numbers::pi * m / n;
-    const double c = std::cos(a), sn = std::sin(a);
-    // A superellipse (exponent 2.6): the boxy section of a light aircraft's cabin.
-    const float y = s.hw * static_cast<float>(std::copysign(std::pow(std::abs(c), 2.0 / 2.6), c));
-    const float z = mid + hh * static_cast<float>(std::copysign(std::pow(std::abs(sn), 2.0 / 2.6), sn));
-    ring.emplace_back(s.x, y, z);
-  }
-  return ring;
-}
+// A superellipse (exponent 2.6): the boxy section of a light aircraft's cabin.
+std::vector<osg::Vec3> fuselage_ring(const Station& s, int n) { return superellipse_ring(s.x, s.hw, s.top, s.bottom, 2.6, n); }
 
 void fuselage(MeshBuilder& b) {
   constexpr int kAround = 20;
@@ -125,11 +111,7 @@ void gear(MeshBuilder& b) {
   wheel(b, osg::Vec3(1.214f, 0, 1.262f), 0.16f, 0.12f, kTyre);
 }
 
-osg::ref_ptr<osg::Geode> geode(const MeshBuilder& b) {
-  osg::ref_ptr<osg::Geode> g = new osg::Geode;
-  g->addDrawable(b.build().get());
-  return g;
-}
+osg::ref_ptr<osg::Geode> geode(const MeshBuilder& b) { return to_geode(b); }
 
 // A control surface's panel (built in place, in body axes).
 osg::ref_ptr<osg::Geode> wing_surface(float side, float y0, float y1, double f0) {
@@ -154,12 +136,7 @@ osg::ref_ptr<osg::Node> propeller_disc() {
     b.triangle(c, p1, p0, osg::Vec4(0.2f, 0.2f, 0.2f, 0.22f));
   }
   osg::ref_ptr<osg::Geode> g = geode(b);
-  osg::StateSet* ss = g->getOrCreateStateSet();
-  ss->setMode(GL_BLEND, osg::StateAttribute::ON);
-  ss->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
-  ss->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false));
-  ss->setMode(GL_CULL_FACE, osg::StateAttribute::OFF | osg::StateAttribute::OVERRIDE);
-  ss->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
+  make_translucent(g->getOrCreateStateSet());
   return g;
 }
 
@@ -169,7 +146,7 @@ osg::ref_ptr<osg::Node> nav_lights() {
   b.box(osg::Vec3(0.25f, 5.50f, -1.13f), osg::Vec3(0.40f, 5.56f, -1.07f), osg::Vec4(0.1f, 1.0f, 0.2f, 1));
   b.box(osg::Vec3(-5.86f, -0.03f, -0.45f), osg::Vec3(-5.80f, 0.03f, -0.39f), osg::Vec4(1, 1, 1, 1));
   osg::ref_ptr<osg::Geode> g = geode(b);
-  g->getOrCreateStateSet()->addUniform(new osg::Uniform("u_emissive", 1.0f));
+  make_light(g->getOrCreateStateSet());
   return g;
 }
 
@@ -222,9 +199,7 @@ void AircraftModel::swing(const Hinge& h, double angle_deg) {
 
 AircraftModel::AircraftModel() : root_(new osg::MatrixTransform) {
   root_->setName("aircraft");
-  osg::ref_ptr<osg::Group> outside = new osg::Group;
-  outside->setNodeMask(kMaskExterior);
-  outside->getOrCreateStateSet()->setAttributeAndModes(new osg::CullFace(osg::CullFace::BACK));
+  osg::ref_ptr<osg::Group> outside = exterior_group();
   MeshBuilder body;
   fuselage(body);
   wings(body);

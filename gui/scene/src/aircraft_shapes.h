@@ -2,6 +2,8 @@
 // Shapes of the aircraft model: lofted rings (fuselage, airfoils) and rods (struts, gear legs).
 #include <vector>
 
+#include <osg/Geode>
+
 #include "scene/mesh_builder.h"
 
 namespace flightsim::scene {
@@ -18,6 +20,23 @@ std::vector<osg::Vec3> airfoil(double f0, double f1, double t, Place place, int 
 
 void rod(MeshBuilder& b, const osg::Vec3& from, const osg::Vec3& to, float radius, const osg::Vec4& colour,
          int sides = 6);
+/// A rod whose radius goes from r0 at `from` to r1 at `to` (a tail boom, a mast fairing).
+void tapered_rod(MeshBuilder& b, const osg::Vec3& from, const osg::Vec3& to, float r0, float r1,
+                 const osg::Vec4& colour, int sides = 6);
+
+/// A closed section at station x: a superellipse of half width hw between top and bottom (z down);
+/// exponent 2 is an ellipse, larger is boxier.
+std::vector<osg::Vec3> superellipse_ring(float x, float hw, float top, float bottom, double exponent, int n);
+
+/// The group of an aircraft's outside (kMaskExterior: hidden with show_aircraft off),
+/// back faces culled.
+osg::ref_ptr<osg::Group> exterior_group();
+/// The builder's triangles as one geode.
+osg::ref_ptr<osg::Geode> to_geode(const MeshBuilder& b);
+/// Blended over what is behind, depth-tested but not written, both faces: a turning rotor's disc.
+void make_translucent(osg::StateSet* ss);
+/// Drawn in its own colour, brighter at night: navigation lights.
+void make_light(osg::StateSet* ss);
 
 /// A wheel (cylinder along y) at a centre.
 void wheel(MeshBuilder& b, const osg::Vec3& centre, float radius, float width, const osg::Vec4& colour);

@@ -19,9 +19,11 @@ osg::ref_ptr<osg::Geode> layer(const MeshBuilder& b, int order) {
   osg::ref_ptr<osg::Geode> g = new osg::Geode;
   g->addDrawable(b.build().get());
   osg::StateSet* ss = g->getOrCreateStateSet();
-  // Coplanar with the ground: pull each layer towards the eye a little more than the last.
+  // Coplanar with the ground: pull each layer towards the eye a little more than the last. The
+  // top layer is drawn first and the terrain after all (bin 1): the depth test then rejects what
+  // lies beneath before it is shaded, instead of shading the ground, the paving and the paint.
   ss->setAttributeAndModes(new osg::PolygonOffset(-1.0f * order, -2.0f * order));
-  ss->setRenderBinDetails(order, "RenderBin");
+  ss->setRenderBinDetails(-order, "RenderBin");
   return g;
 }
 

@@ -82,6 +82,38 @@ double hash01(std::int64_t a, std::int64_t b) {
   return static_cast<double>(h) / 4294967296.0;
 }
 
+// A distant tree: an open pyramid of four faces (eight triangles for a broadleaf's two), no trunk.
+void far_tree(MeshBuilder& b, float h, bool conifer, const osg::Vec4& leaf) {
+  auto pyramid = [&](float r, float z0, float z1) {
+    const osg::Vec3 apex(0, 0, z1);
+    const osg::Vec3 c[4] = {{r, 0, z0}, {0, r, z0}, {-r, 0, z0}, {0, -r, z0}};
+    for (int k = 0; k < 4; ++k) {  // counter-clockwise seen from outside, apex up or down
+      if (z1 > z0) b.triangle(c[k], c[(k + 1) % 4], apex, leaf); else b.triangle(c[(k + 1) % 4], c[k], apex, leaf);
+    }
+  };
+  if (conifer) {
+    pyramid(0.23f * h, 0.1f * h, h);
+  } else {
+    pyramid(0.26f * h, 0.6f * h, 1.05f * h);
+    pyramid(0.26f * h, 0.6f * h, 0.2f * h);
+  }
+}
+
+void near_tree(MeshBuilder& b, float h, bool conifer, const osg::Vec4& leaf) {
+  b.frustum(0.25f, 0.2f, 0.0f, 0.3f * h, 4, osg::Vec4(0.25f, 0.18f, 0.12f, 1));
+  if (conifer) {
+    b.frustum(0.23f * h, 0.0f, 0.2f * h, h, 6, leaf);
+  } else {
+    b.frustum(0.18f * h, 0.26f * h, 0.25f * h, 0.6f * h, 6, leaf);
+    b.frustum(0.26f * h, 0.0f, 0.6f * h, 1.05f * h, 6, leaf);
+  }
+}
+
+// The trees of one square kilometre: a detailed and a distant version.
+struct TreePatch {
+  MeshBuilder near, far;
+};
+
 }  // namespace
 
 osg::Vec3d tower_eye(const fdm::HeightfieldTerrain& t, const LocalFrame& frame) {
@@ -125,7 +157,7 @@ osg::ref_ptr<osg::Group> make_buildings(const fdm::HeightfieldTerrain& t, const 
 }
 
 osg::ref_ptr<osg::Group> make_trees(const fdm::HeightfieldTerrain& t, const LocalFrame& frame, double radius_m) {
-  std::map<std::pair<int, int>, MeshBuilder> patches;
+  std::map<std::pair<int, int>, TreePatch> patches;
   const int n = t.nodes_per_side();
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
@@ -140,27 +172,28 @@ osg::ref_ptr<osg::Group> make_trees(const fdm::HeightfieldTerrain& t, const Loca
         const float h = 9.0f + 9.0f * static_cast<float>(hash01(i + k, j - k));
         const float shade = 0.75f + 0.35f * static_cast<float>(hash01(j + 3 * k, i));
         const bool conifer = hash01(i - k, j + 11) < 0.6;
-        MeshBuilder& b = patches[{static_cast<int>(std::floor(en.x() / 1000.0)), static_cast<int>(std::floor(en.y() / 1000.0))}];
-        b.set_transform(osg::Matrixd::translate(ground_point(t, frame, en.x(), en.y(), -0.3)));
+        TreePatch& p = patches[{static_cast<int>(std::floor(en.x() / 1000.0)), static_cast<int>(std::floor(en.y() / 1000.0))}];
+        const osg::Matrixd at = osg::Matrixd::translate(ground_point(t, frame, en.x(), en.y(), -0.3));
+        p.near.set_transform(at);
+        p.far.set_transform(at);
         osg::Vec4 leaf = conifer ? osg::Vec4(0.06f, 0.17f, 0.05f, 1) : osg::Vec4(0.13f, 0.27f, 0.06f, 1);
         leaf = osg::Vec4(osg::Vec3(leaf.x(), leaf.y(), leaf.z()) * shade, 1.0f);
-        b.frustum(0.25f, 0.2f, 0.0f, 0.3f * h, 4, osg::Vec4(0.25f, 0.18f, 0.12f, 1));
-        if (conifer) {
-          b.frustum(0.23f * h, 0.0f, 0.2f * h, h, 6, leaf);
-        } else {
-          b.frustum(0.18f * h, 0.26f * h, 0.25f * h, 0.6f * h, 6, leaf);
-          b.frustum(0.26f * h, 0.0f, 0.6f * h, 1.05f * h, 6, leaf);
-        }
+        near_tree(p.near, h, conifer, leaf);
+        far_tree(p.far, h, conifer, leaf);
       }
     }
   osg::ref_ptr<osg::Group> root = new osg::Group;
   root->setName("trees");
-  // Each patch is drawn only within 3 km of the eye: beyond, single trees are under a pixel.
-  for (auto& [key, b] : patches) {
-    osg::ref_ptr<osg::Geode> g = new osg::Geode;
-    g->addDrawable(b.build().get());
+  // A patch is detailed within 1.2 km of its centre (trees from 500 m, at least 10 px tall at
+  // 1280 x 720), open pyramids to 3 km (4 to 10 px: the trunk and the facets are under a pixel or
+  // two), and not drawn beyond, where single trees are a pixel or two and the canopy shader reads.
+  for (auto& [key, p] : patches) {
     osg::ref_ptr<osg::LOD> lod = new osg::LOD;
-    lod->addChild(g.get(), 0.0f, 3000.0f);
+    for (const MeshBuilder* b : {&p.near, &p.far}) {
+      osg::ref_ptr<osg::Geode> g = new osg::Geode;
+      g->addDrawable(b->build().get());
+      lod->addChild(g.get(), b == &p.near ? 0.0f : 1200.0f, b == &p.near ? 1200.0f : 3000.0f);
+    }
     root->addChild(lod.get());
   }
   return root;

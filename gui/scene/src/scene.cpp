@@ -57,6 +57,9 @@ Scene::Scene(const SceneOptions& o)
   terrain_node_ = make_terrain_mesh(*terrain_, frame_);
   use_program(terrain_node_.get(), shaders_.program("terrain").get());
   terrain_node_->getOrCreateStateSet()->setAttributeAndModes(new osg::CullFace(osg::CullFace::BACK));
+  // After the opaque objects and the paving (bins up to 0): the most costly shader runs only where
+  // nothing in front of the ground hides it.
+  terrain_node_->getOrCreateStateSet()->setRenderBinDetails(1, "RenderBin");
   root_->addChild(terrain_node_.get());
 
   osg::ref_ptr<osg::Group> objects = new osg::Group;
@@ -74,10 +77,25 @@ Scene::Scene(const SceneOptions& o)
     trees->getOrCreateStateSet()->setAttributeAndModes(new osg::CullFace(osg::CullFace::BACK));
     objects->addChild(trees.get());
   }
-  aircraft_.node()->getOrCreateStateSet()->addUniform(new osg::Uniform("u_shininess", 1.0f));
-  objects->addChild(aircraft_.node());
+  vehicle_ = new osg::Group;
+  vehicle_->setName("vehicle");
+  vehicle_->getOrCreateStateSet()->addUniform(new osg::Uniform("u_shininess", 1.0f));
+  vehicle_->addChild(aircraft_.node());
+  objects->addChild(vehicle_.get());
   root_->addChild(objects.get());
   tower_eye_ = tower_eye(*terrain_, frame_);
+}
+
+void Scene::set_aircraft(const std::filesystem::path& aircraft_dir) {
+  const AircraftVisual v = read_aircraft_visual(aircraft_dir);
+  vehicle_->removeChildren(0, vehicle_->getNumChildren());
+  rotorcraft_.reset();
+  if (v.kind == AircraftVisual::Kind::Rotorcraft) {
+    rotorcraft_ = std::make_unique<RotorcraftModel>(v);
+    vehicle_->addChild(rotorcraft_->node());
+  } else {
+    vehicle_->addChild(aircraft_.node());
+  }
 }
 
 void Scene::set_light(const osg::Vec3d& sun_enu, const osg::Matrixd& view, double visibility_m) {
@@ -103,13 +121,18 @@ void Scene::set_light(const osg::Vec3d& sun_enu, const osg::Matrixd& view, doubl
 
 FrameCamera Scene::update(const fdm::rt::Snapshot& s, const FrameRequest& r) {
   const Pose pose = frame_.pose(s);
-  aircraft_.update(pose, s.controls, s.instruments.engine_rpm);
+  if (rotorcraft_)
+    rotorcraft_->update(pose, s.instruments.rotor_rpm, s.time_s);
+  else
+    aircraft_.update(pose, s.controls, s.instruments.engine_rpm);
   ViewParameters vp = r.view_parameters;
   vp.tower_eye = tower_eye_;
   FrameCamera fc;
   fc.setup = camera_for(r.view, pose, vp);
   fc.view = fc.setup.view;
   fc.projection = osg::Matrixd::perspective(fc.setup.vfov_deg, r.aspect, fc.setup.near_m, fc.setup.far_m);
+  fc.lod_scale = static_cast<float>(std::tan(0.5 * osg::DegreesToRadians(fc.setup.vfov_deg)) /
+                                    std::tan(0.5 * osg::DegreesToRadians(55.0)));
   fc.cull_mask = r.view == View::Cockpit ? ~0u : ~kMaskCockpitInterior;
   if (!r.show_aircraft) fc.cull_mask &= ~(kMaskCockpitInterior | kMaskExterior);
   sky_.follow(fc.setup.eye);

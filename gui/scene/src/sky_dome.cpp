@@ -35,8 +35,10 @@ SkyDome::SkyDome(double radius_m) : transform_(new osg::MatrixTransform) {
   geode->addDrawable(g.get());
   geode->setCullingActive(false);
   osg::StateSet* ss = geode->getOrCreateStateSet();
-  ss->setRenderBinDetails(-10, "RenderBin");
-  ss->setAttributeAndModes(new osg::Depth(osg::Depth::ALWAYS, 0.0, 1.0, false));
+  // After the opaque bin (0), before the transparent one (10, blended over the sky); its vertex
+  // shader puts it on the far plane, so the depth test leaves only what nothing else covers.
+  ss->setRenderBinDetails(5, "RenderBin");
+  ss->setAttributeAndModes(new osg::Depth(osg::Depth::LEQUAL, 0.0, 1.0, false));
   transform_->addChild(geode.get());
   transform_->setName("sky");
 }

@@ -13,6 +13,7 @@
 #include "scene/aircraft_model.h"
 #include "scene/camera_rig.h"
 #include "scene/local_frame.h"
+#include "scene/rotorcraft_model.h"
 #include "scene/shader_library.h"
 #include "scene/sky_dome.h"
 
@@ -39,6 +40,9 @@ struct FrameRequest {
 struct FrameCamera {
   osg::Matrixd view, projection;
   unsigned cull_mask = ~0u;
+  /// For osg::Camera::setLODScale: the levels of detail are chosen for a 55 deg field of view; a
+  /// narrower one (the tower's zoom) magnifies, so it scales the distances down.
+  float lod_scale = 1.0f;
   CameraSetup setup;
 };
 
@@ -52,6 +56,11 @@ class Scene {
   std::shared_ptr<const fdm::HeightfieldTerrain> shared_terrain() const { return terrain_; }
   const LocalFrame& frame() const { return frame_; }
   ShaderLibrary& shaders() { return shaders_; }
+
+  /// Draws the aircraft of this folder (data/aircraft/<name>): the model its visual.xml names, the
+  /// fixed-wing one without a visual.xml. Throws fdm::FileError for a malformed visual.xml (the
+  /// scene keeps its aircraft). The default is the C172.
+  void set_aircraft(const std::filesystem::path& aircraft_dir);
 
   /// Places the aircraft and the camera and sets the light for a snapshot.
   FrameCamera update(const fdm::rt::Snapshot& s, const FrameRequest& r);
@@ -67,6 +76,8 @@ class Scene {
   osg::ref_ptr<osg::Node> terrain_node_;
   SkyDome sky_;
   AircraftModel aircraft_;
+  std::unique_ptr<RotorcraftModel> rotorcraft_;  // when set, drawn instead of aircraft_
+  osg::ref_ptr<osg::Group> vehicle_;             // holds the one drawn
   osg::Vec3d tower_eye_;
   osg::ref_ptr<osg::Uniform> sun_world_, sun_eye_, up_eye_, sun_colour_, ambient_, zenith_, horizon_sun_,
       horizon_away_, ground_haze_, fog_density_, night_;

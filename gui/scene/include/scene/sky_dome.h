@@ -1,5 +1,5 @@
 #pragma once
-// The sky: a sphere around the eye drawn first, without depth, by shaders/sky.*: the gradient
+// The sky: a sphere around the eye drawn after the opaque scene, on the far plane, by shaders/sky.*: the gradient
 // from zenith to horizon, the glow and disc of the sun, stars at night, haze below the horizon.
 #include <osg/MatrixTransform>
 

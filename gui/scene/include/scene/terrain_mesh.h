@@ -1,6 +1,7 @@
 #pragma once
 // The drawn terrain: the nodes of fdm::HeightfieldTerrain, each at its geodetic position, split
-// into tiles (so the cull traversal drops those out of view) with the same triangles as the
+// into tiles (so the cull traversal drops those out of view), each an osg::LOD of the full grid
+// near the eye and every 2nd, 4th, 8th node farther out (with skirts), with the same triangles as the
 // FDM's interpolation. Per vertex: the normal, the land cover as weights (colour: forest,
 // field, rock, water; texcoord 0 x: airfield grass) for the terrain shader.
 #include <osg/Group>
