@@ -149,7 +149,7 @@ int cmd_trim(const std::vector<std::string_view>& args, std::ostream& out) {
   target.track_rad = q.track_deg * fdm::units::deg_rad;
   target.controls.collective = q.collective;
   target.controls.mixture =
-      q.mixture.value_or(fdm::PistonEngine::best_power_mixture(env.atmosphere.at_geometric(q.altitude_m).density_kg_m3));
+      q.mixture.value_or(v.best_power_mixture(env.atmosphere.at_geometric(q.altitude_m).density_kg_m3));
 
   const fdm::TrimResult t = fdm::trim(v, env, target);
   print_result(t, v, env, out);

@@ -416,7 +416,7 @@ namespace {
 
 PistonEngine read_piston_engine(const XmlDocument& doc, const XmlElement& e) {
   doc.allow_only(e, {"max_power", "rated_speed", "min_manifold_pressure", "max_manifold_pressure", "bsfc",
-                     "single_magneto_loss", "starter"});
+                     "full_rich_fuel_air_ratio", "single_magneto_loss", "starter"});
   PistonEngineParameters p;
   p.max_power_W = positive(doc, e, "max_power", Quantity::Power);
   p.rated_omega_rad_s = positive(doc, e, "rated_speed", Quantity::AngularRate);
@@ -426,6 +426,12 @@ PistonEngine read_piston_engine(const XmlDocument& doc, const XmlElement& e) {
     doc.fail(doc.child(e, "max_manifold_pressure"), "a maximum manifold pressure not below the minimum",
              format_number(p.max_manifold_pressure_Pa) + " Pa < " + format_number(p.min_manifold_pressure_Pa) + " Pa");
   p.bsfc_kg_per_J = specific_fuel_consumption(doc, doc.child(e, "bsfc"));
+  if (const auto far = doc.optional_child_number(e, "full_rich_fuel_air_ratio", Quantity::Dimensionless)) {
+    if (!(*far > PistonEngine::kLeanLimitFar && *far < 1.0))
+      doc.fail(doc.child(e, "full_rich_fuel_air_ratio"), "a fuel-air ratio above the lean limit 0.05 and below 1",
+               format_number(*far));
+    p.full_rich_fuel_air_ratio = *far;
+  }
   if (const auto loss = optional_non_negative(doc, e, "single_magneto_loss", Quantity::Dimensionless)) {
     if (!(*loss <= 1.0)) doc.fail(doc.child(e, "single_magneto_loss"), "a fraction from 0 to 1", format_number(*loss));
     p.single_magneto_loss = *loss;

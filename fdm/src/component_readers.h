@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fdm/force_model.h"
+#include "fdm/loading.h"
 #include "fdm/piston_engine.h"
 #include "fdm/units.h"
 #include "xml_document.h"
@@ -24,6 +25,10 @@ std::unique_ptr<ForceModel> read_engine_propeller(const XmlDocument& doc, const 
 
 /// The <rotors> of a helicopter (rotor_readers.cpp): main and tail rotors and their drive.
 std::unique_ptr<ForceModel> read_rotor_system(const XmlDocument& doc, const XmlElement& e);
+
+/// <station> and <load_limits> of <mass_properties> (loading_reader.cpp).
+Station read_station(const XmlDocument& doc, const XmlElement& e);
+LoadLimits read_load_limits(const XmlDocument& doc, const XmlElement& e);
 
 /// Shared by the readers of the components (the checks of component_readers.cpp).
 namespace readers {

@@ -17,6 +17,8 @@ PistonEngine::PistonEngine(const PistonEngineParameters& p) : p_(p) {
   if (!(p_.rated_omega_rad_s > 0.0)) throw std::invalid_argument("piston engine: rated speed must be positive");
   if (!(p_.min_manifold_pressure_Pa > 0.0) || !(p_.max_manifold_pressure_Pa >= p_.min_manifold_pressure_Pa))
     throw std::invalid_argument("piston engine: manifold pressure limits must satisfy 0 < min <= max");
+  if (!(p_.full_rich_fuel_air_ratio > kLeanLimitFar && p_.full_rich_fuel_air_ratio < 1.0))
+    throw std::invalid_argument("piston engine: the full-rich fuel-air ratio must be above the lean limit 0.05 and below 1");
   if (!(p_.bsfc_kg_per_J >= 0.0)) throw std::invalid_argument("piston engine: BSFC must not be negative");
   if (!(p_.single_magneto_loss >= 0.0 && p_.single_magneto_loss <= 1.0))
     throw std::invalid_argument("piston engine: single-magneto loss must be between 0 and 1");
@@ -36,15 +38,15 @@ double PistonEngine::manifold_pressure_Pa(double throttle, double omega_rad_s, d
   return std::fmax(closed + (full - closed) * throttle_01, closed);
 }
 
-double PistonEngine::fuel_air_ratio(double mixture, double density_kg_m3) {
+double PistonEngine::fuel_air_ratio(double mixture, double density_kg_m3, double full_rich_far) {
   const double m = std::clamp(mixture, 0.0, 1.0);
   if (!(density_kg_m3 > 0.0)) return 0.0;  // no air: nothing burns (and no division by zero)
-  return 0.1 * m * (2.0 - m) * Atmosphere::kSeaLevelDensity_kg_m3 / density_kg_m3;  // (2.215), corrected
+  return full_rich_far * m * (2.0 - m) * Atmosphere::kSeaLevelDensity_kg_m3 / density_kg_m3;  // (2.215), corrected
 }
 
-double PistonEngine::best_power_mixture(double density_kg_m3) {
-  // Invert 0.1 (1 - (1 - m)^2) rho0/rho = FAR_best.
-  const double x = kBestPowerFar / (0.1 * Atmosphere::kSeaLevelDensity_kg_m3) * density_kg_m3;
+double PistonEngine::best_power_mixture(double density_kg_m3, double full_rich_far) {
+  // Invert FAR_rich (1 - (1 - m)^2) rho0/rho = FAR_best.
+  const double x = kBestPowerFar / (full_rich_far * Atmosphere::kSeaLevelDensity_kg_m3) * density_kg_m3;
   if (!(x < 1.0)) return 1.0;
   return 1.0 - std::sqrt(1.0 - std::max(x, 0.0));
 }
@@ -70,7 +72,7 @@ PistonEngineOutput PistonEngine::evaluate(const PistonEngineInputs& in, double o
   const double rpm_abs = std::abs(rpm);
 
   out.manifold_pressure_Pa = manifold_pressure_Pa(in.throttle, omega, air.pressure_Pa);
-  out.fuel_air_ratio = fuel_air_ratio(in.mixture, air.density_kg_m3);
+  out.fuel_air_ratio = fuel_air_ratio_of(in.mixture, air.density_kg_m3);
   out.power_factor = power_factor(out.fuel_air_ratio);
 
   // (2.216). It is negative below b/a = 256 rpm, where the model no longer describes a firing

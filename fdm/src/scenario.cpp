@@ -96,7 +96,7 @@ void read_initial_state(const XmlDocument& doc, const XmlElement& e, InitialCond
 
 // <trimmed_start>: where, and two of airspeed, climb and throttle (trim.h); the state and
 // controls are solved when the scenario is read, with the scenario's vehicle and air.
-TrimTarget read_trim_target(const XmlDocument& doc, const XmlElement& e, const Environment& env) {
+TrimTarget read_trim_target(const XmlDocument& doc, const XmlElement& e, const Environment& env, const Vehicle& v) {
   doc.allow_only(e, {"latitude", "longitude", "altitude", "heading", "airspeed", "calibrated_airspeed", "climb_rate",
                      "throttle", "turn_rate", "flaps", "mixture", "collective"});
   TrimTarget t;
@@ -121,7 +121,7 @@ TrimTarget read_trim_target(const XmlDocument& doc, const XmlElement& e, const E
   if (!(t.controls.flaps >= 0.0 && t.controls.flaps <= 1.0))
     doc.fail(doc.child(e, "flaps"), "a flap setting from 0 (up) to 1 (full)", format_number(t.controls.flaps));
   t.controls.mixture = doc.optional_child_number(e, "mixture", Quantity::Dimensionless)
-                           .value_or(PistonEngine::best_power_mixture(air.density_kg_m3));
+                           .value_or(v.best_power_mixture(air.density_kg_m3));
   if (!(t.controls.mixture >= 0.0 && t.controls.mixture <= 1.0))
     doc.fail(doc.child(e, "mixture"), "a mixture from 0 (cut-off) to 1 (full rich)", format_number(t.controls.mixture));
   // A rotorcraft in steady autorotation (<throttle>0</throttle>) is trimmed at this collective.
@@ -133,8 +133,8 @@ TrimTarget read_trim_target(const XmlDocument& doc, const XmlElement& e, const E
 
 void solve_trimmed_start(const XmlDocument& doc, const XmlElement& e, Scenario& s) {
   const Environment env = s.environment();
-  const TrimTarget target = read_trim_target(doc, e, env);
   const auto vehicle = load_scenario_vehicle(s);
+  const TrimTarget target = read_trim_target(doc, e, env, *vehicle);
   const TrimResult r = trim(*vehicle, env, target);
   if (!r.converged) doc.fail(e, "a steady flight that " + vehicle->name() + " can fly", r.failure);
   s.initial = r.initial;
@@ -183,6 +183,27 @@ void read_run(const XmlDocument& doc, const XmlElement& e, Scenario& s) {
              format_number(s.output_interval_s / s.step_s) + " steps");
 }
 
+// <loading>: <station name=".."> and <fuel tank=".."> masses, then an optional <total_mass>. The
+// vehicle is loaded here once so that a limit it breaks is reported at this element.
+void read_loading(const XmlDocument& doc, const XmlElement& load, Scenario& s) {
+  doc.allow_only(load, {"station", "fuel", "total_mass"});
+  for (const XmlElement* e : doc.children(load, "station"))
+    s.loading.station_mass_kg.emplace_back(doc.attribute(*e, "name"), doc.number(*e, Quantity::Mass));
+  for (const XmlElement* e : doc.children(load, "fuel"))
+    s.loading.fuel_mass_kg.emplace_back(doc.attribute(*e, "tank"), doc.number(*e, Quantity::Mass));
+  if (doc.optional_child(load, "total_mass")) {
+    s.total_mass_kg = doc.child_number(load, "total_mass", Quantity::Mass);
+    if (!(*s.total_mass_kg > 0.0 && *s.total_mass_kg < 1e9))
+      doc.fail(doc.child(load, "total_mass"), "a positive mass below 1e9 kg", format_number(*s.total_mass_kg) + " kg");
+  }
+  if (s.loading.station_mass_kg.empty() && s.loading.fuel_mass_kg.empty()) return;
+  try {
+    (void)load_vehicle(s.vehicle_file)->with_loading(s.loading);
+  } catch (const LoadingError& e) {
+    doc.fail(load, "a loading within the aircraft's limits (" + s.vehicle_file.filename().string() + ")", e.what());
+  }
+}
+
 Scenario read_scenario(const XmlDocument& doc) {
   const XmlElement& root = doc.root("scenario");
   doc.allow_only(root, {"description", "vehicle", "earth", "environment", "initial_state", "trimmed_start",
@@ -208,12 +229,7 @@ Scenario read_scenario(const XmlDocument& doc) {
   if (starts != 1)
     doc.fail(root, "exactly one of <initial_state>, <trimmed_start> and <ground_start>", starts ? "several" : "none");
   read_run(doc, doc.child(root, "run"), s);
-  if (const XmlElement* load = doc.optional_child(root, "loading")) {
-    doc.allow_only(*load, {"total_mass"});
-    s.total_mass_kg = doc.child_number(*load, "total_mass", Quantity::Mass);
-    if (!(*s.total_mass_kg > 0.0 && *s.total_mass_kg < 1e9))
-      doc.fail(doc.child(*load, "total_mass"), "a positive mass below 1e9 kg", format_number(*s.total_mass_kg) + " kg");
-  }
+  if (const XmlElement* load = doc.optional_child(root, "loading")) read_loading(doc, *load, s);
   if (given) read_initial_state(doc, *given, s.initial);
   if (trimmed) solve_trimmed_start(doc, *trimmed, s);
   if (ground) solve_ground_start(doc, *ground, s);
@@ -240,6 +256,8 @@ Environment Scenario::environment() const {
 
 std::shared_ptr<const Vehicle> load_scenario_vehicle(const Scenario& s) {
   auto v = load_vehicle(s.vehicle_file);
+  if (!s.loading.station_mass_kg.empty() || !s.loading.fuel_mass_kg.empty())
+    v = std::make_shared<const Vehicle>(v->with_loading(s.loading));
   if (!s.total_mass_kg) return v;
   try {
     return std::make_shared<const Vehicle>(v->with_total_mass(*s.total_mass_kg));

@@ -1,5 +1,7 @@
 #include "fdm/vehicle.h"
 
+#include "fdm/piston_engine.h"
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -15,11 +17,14 @@ std::vector<double> initial_contents(const std::vector<FuelTank>& tanks) {
 }  // namespace
 
 Vehicle::Vehicle(std::string name, std::vector<MassElement> mass_elements,
-                 std::vector<std::unique_ptr<ForceModel>> force_models, Limits limits, std::vector<FuelTank> tanks)
+                 std::vector<std::unique_ptr<ForceModel>> force_models, Limits limits, std::vector<FuelTank> tanks,
+                 std::vector<Station> stations, LoadLimits load_limits)
     : name_(std::move(name)),
       mass_elements_(std::move(mass_elements)),
       tanks_(std::move(tanks)),
-      dry_(sums_of(mass_elements_)),
+      stations_(std::move(stations)),
+      load_limits_(std::move(load_limits)),
+      dry_(sums_of(mass_elements_, stations_)),
       mass_(mass_with_fuel(initial_contents(tanks_))),
       force_models_(std::make_move_iterator(force_models.begin()), std::make_move_iterator(force_models.end())),
       limits_(limits) {
@@ -44,16 +49,17 @@ MassProperties Vehicle::mass_with_fuel(std::span<const double> fuel_kg) const {
   return sums.properties_unchecked();
 }
 
-MassSums Vehicle::sums_of(const std::vector<MassElement>& elements) {
+MassSums Vehicle::sums_of(const std::vector<MassElement>& elements, const std::vector<Station>& stations) {
   MassSums sums;
   for (const auto& e : elements) sums.add(e);
+  for (const auto& st : stations) sums.add_point_mass(st.mass_kg, st.cm_body_m);
   return sums;
 }
 
 Vehicle Vehicle::with_mass_elements(std::vector<MassElement> elements) const {
   Vehicle v = *this;
   v.mass_elements_ = std::move(elements);
-  v.dry_ = sums_of(v.mass_elements_);
+  v.dry_ = sums_of(v.mass_elements_, v.stations_);
   v.mass_ = v.mass_with_fuel(initial_contents(v.tanks_));
   return v;
 }
@@ -66,6 +72,12 @@ Vehicle Vehicle::with_total_mass(double mass_kg) const {
   adjustment.cm_body_m = mass_.cm_body_m();
   elements.push_back(adjustment);
   return with_mass_elements(std::move(elements));
+}
+
+double Vehicle::best_power_mixture(double density_kg_m3) const {
+  for (const auto& m : force_models_)
+    if (const auto mixture = m->best_power_mixture(density_kg_m3)) return *mixture;
+  return PistonEngine::best_power_mixture(density_kg_m3);
 }
 
 ForcesMoments Vehicle::forces(const FlightConditions& c) const {

@@ -119,12 +119,16 @@ std::shared_ptr<const Vehicle> read_vehicle(const XmlDocument& doc) {
   const std::string name = doc.attribute(root, "name");
 
   const XmlElement& mp = doc.child(root, "mass_properties");
-  doc.allow_only(mp, {"element", "fuel_tank"});
+  doc.allow_only(mp, {"element", "fuel_tank", "station", "load_limits"});
   std::vector<MassElement> elements;
   for (const XmlElement* e : doc.children(mp, "element")) elements.push_back(read_mass_element(doc, *e));
   if (elements.empty()) doc.fail(mp, "at least one <element>", "none");
   std::vector<FuelTank> tanks;
   for (const XmlElement* e : doc.children(mp, "fuel_tank")) tanks.push_back(read_fuel_tank(doc, *e));
+  std::vector<Station> stations;
+  for (const XmlElement* e : doc.children(mp, "station")) stations.push_back(read_station(doc, *e));
+  LoadLimits load_limits;
+  if (const XmlElement* l = doc.optional_child(mp, "load_limits")) load_limits = read_load_limits(doc, *l);
 
   std::vector<std::unique_ptr<ForceModel>> models;
   if (const XmlElement* aero = doc.optional_child(root, "aerodynamics")) {
@@ -146,7 +150,8 @@ std::shared_ptr<const Vehicle> read_vehicle(const XmlDocument& doc) {
   const Limits l = limits ? read_limits(doc, *limits) : Limits{};
   std::shared_ptr<const Vehicle> vehicle;
   try {
-    vehicle = std::make_shared<const Vehicle>(name, std::move(elements), std::move(models), l, std::move(tanks));
+    vehicle = std::make_shared<const Vehicle>(name, std::move(elements), std::move(models), l, std::move(tanks),
+                                              std::move(stations), std::move(load_limits));
   } catch (const std::invalid_argument& err) {
     doc.fail(mp, "a physical mass distribution", err.what());
   }
@@ -157,6 +162,11 @@ std::shared_ptr<const Vehicle> read_vehicle(const XmlDocument& doc) {
              "totals that overflow (total mass " + format_number(p.mass_kg) + " kg)");
   if (!p.generalized_mass_inverse.allFinite())
     doc.fail(mp, "a mass distribution with an invertible generalized mass matrix", "one too close to singular");
+  try {
+    check_load_limits(vehicle->load_limits(), p);
+  } catch (const LoadingError& err) {
+    doc.fail(mp, "a default loading within the <load_limits>", err.what());
+  }
   return vehicle;
 }
 

@@ -91,7 +91,7 @@ TEST(C172File, StaticFullThrottleRpmOnTheGround) {
   fdm::Simulation sim(c172(), flat_ground(), standing(), kStep);
   fdm::Controls c;
   c.parking_brake = true;
-  c.mixture = fdm::PistonEngine::best_power_mixture(fdm::Atmosphere().at_geometric(0.0).density_kg_m3);
+  c.mixture = 1.0;  // full rich, as the handbook's run-up and take-off are flown
   c.throttle = 0.1;
   c.starter = true;
   int steps = 0;

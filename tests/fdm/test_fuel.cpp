@@ -28,7 +28,7 @@ fdm::Simulation cruise(std::shared_ptr<const fdm::Vehicle> v, fdm::Controls& con
   t.position.height_m = 914.4;
   t.tas_mps = 55.0;
   t.climb_mps = 0.0;
-  t.controls.mixture = fdm::PistonEngine::best_power_mixture(env.atmosphere.at_geometric(914.4).density_kg_m3);
+  t.controls.mixture = v->best_power_mixture(env.atmosphere.at_geometric(914.4).density_kg_m3);
   const fdm::TrimResult r = fdm::trim(*v, env, t);
   EXPECT_TRUE(r.converged) << r.failure;
   controls = r.controls;

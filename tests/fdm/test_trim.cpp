@@ -46,7 +46,7 @@ fdm::TrimTarget target_of(const Case& c, const fdm::Environment& env, const fdm:
   t.controls.flaps = c.flaps_deg * fdm::units::deg_rad / v.flap_travel_rad();
   // Leaned for best power, as the handbook's figures above 3000 ft assume (full rich at 12,000 ft
   // is so rich that the engine loses most of its power).
-  t.controls.mixture = fdm::PistonEngine::best_power_mixture(env.atmosphere.at_geometric(t.position.height_m).density_kg_m3);
+  t.controls.mixture = v.best_power_mixture(env.atmosphere.at_geometric(t.position.height_m).density_kg_m3);
   if (c.mode == Case::Level) t.climb_mps = 0.0;
   if (c.mode == Case::Glide) t.throttle = 0.0;
   if (c.mode == Case::FullThrottleClimb) t.throttle = 1.0;

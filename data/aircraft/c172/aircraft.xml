@@ -18,12 +18,33 @@
       <cm unit="in">0 0 0</cm>
       <inertia unit="slug*ft2"><ixx>948</ixx><iyy>1346</iyy><izz>1967</izz></inertia>
     </element>
-    <!-- csv pointmass,Pilot_weight 180 LBS at (36, -14, 24) in -> (5, -14, 12.5). Co-pilot, passengers and
-         baggage are 0 lb in the csv and are left out. -->
-    <element name="pilot">
-      <mass unit="lb">180</mass>
+    <!-- Stations: csv pointmass rows (Pilot, Co-Pilot, Left/Right Passenger, Baggage) at their (x, y, z)
+         in -> body; default masses as the csv (the pilot 180 lb, the others 0). A scenario loads them in
+         <loading> (docs/file-formats.md). Pilot (36, -14, 24) -> (5, -14, 12.5); co-pilot (36, 14, 24) ->
+         (5, 14, 12.5); rear passengers (70, -+14, 24) -> (-29, -+14, 12.5); baggage (95, 0, 24) -> (-54, 0, 12.5).
+         Baggage area 1 placard: 120 lb (C172P information manual, weight and balance). The seats carry no
+         placard of their own: the total and the envelope below limit them. -->
+    <station name="pilot">
       <cm unit="in">5 -14 12.5</cm>
-    </element>
+      <mass unit="lb">180</mass>
+    </station>
+    <station name="copilot">
+      <cm unit="in">5 14 12.5</cm>
+      <mass unit="lb">0</mass>
+    </station>
+    <station name="left_passenger">
+      <cm unit="in">-29 -14 12.5</cm>
+      <mass unit="lb">0</mass>
+    </station>
+    <station name="right_passenger">
+      <cm unit="in">-29 14 12.5</cm>
+      <mass unit="lb">0</mass>
+    </station>
+    <station name="baggage">
+      <cm unit="in">-54 0 12.5</cm>
+      <mass unit="lb">0</mass>
+      <max_mass unit="lb">120</max_mass>
+    </station>
     <!-- csv propulsion,tank0/tank1: at (56, -+112, 59.4) in -> (-15, -+112, -22.9); capacity 185 LBS each,
          contents 100 LBS each (the JSBSim default load). Variable masses: the fuel burns and the
          centre of mass and inertia follow. -->
@@ -37,6 +58,20 @@
       <capacity unit="lb">185</capacity>
       <contents unit="lb">100</contents>
     </fuel_tank>
+    <!-- C172P information manual, weight and balance, normal category: maximum 2400 lb; the centre of
+         gravity from 35.0 in aft of the datum at 1950 lb or less, straight to 38.5 in at 2400 lb, and
+         at most 47.3 in at any weight. The handbook's datum is the front face of the firewall; the JSBSim
+         structural frame's stations match it within 1-3 in where both give one (baggage 95 in in both,
+         front seats 36 against 37, rear seats 70 against 73), so it is taken as the datum:
+         x_b = -(x_s - 41) in gives forward 6.0 in (to 1950 lb) and 2.5 in (2400 lb), aft -6.3 in. The
+         envelope is held flat below 1950 lb, as the handbook's chart is. -->
+    <load_limits>
+      <max_total_mass unit="lb">2400</max_total_mass>
+      <cg_envelope>
+        <point><mass unit="lb">1950</mass><forward_limit unit="in">6.0</forward_limit><aft_limit unit="in">-6.3</aft_limit></point>
+        <point><mass unit="lb">2400</mass><forward_limit unit="in">2.5</forward_limit><aft_limit unit="in">-6.3</aft_limit></point>
+      </cg_envelope>
+    </load_limits>
   </mass_properties>
   <aerodynamics>
     <half_wing side="left">
@@ -522,6 +557,11 @@
         <min_manifold_pressure unit="inHg">10</min_manifold_pressure>    <!-- engine csv minmp -->
         <max_manifold_pressure unit="inHg">28.5</max_manifold_pressure>  <!-- engine csv maxmp -->
         <bsfc unit="lb/(hp*h)">0.32</bsfc>         <!-- engine csv bsfc -->
+        <!-- JSBSim's FGPiston, which flies this engine in the c172p, sets the equivalence ratio to 1.3 at
+             full rich and sea level (thi = 1.3 x mixture x p0/p): FAR = 1.3 / 14.7 = 0.0884, an air-fuel
+             ratio of 11.3, where carburetted Lycomings run for take-off. (2.215)'s 0.1 (AFR 10) is richer
+             than any of them and costs 5-10 % of the power (piston_engine.h). -->
+        <full_rich_fuel_air_ratio>0.0884</full_rich_fuel_air_ratio>
         <single_magneto_loss>0.1</single_magneto_loss>  <!-- engine csv sparkfaildrop -->
         <starter>
           <!-- estimate: not in refdata; a typical 12 V light-aircraft starter, ~64 ft lbf stall torque at the

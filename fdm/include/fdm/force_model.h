@@ -10,6 +10,7 @@
 // several simulations. compute() and compute_with_state() are const and have no side effects:
 // RK4 calls them four times per step.
 #include <cstddef>
+#include <optional>
 #include <span>
 
 #include "fdm/flight_conditions.h"
@@ -65,6 +66,8 @@ class ForceModel {
                       std::span<double> /*discrete*/, double /*dt_s*/) const {}
   /// The flap deflection at Controls::flaps = 1, for a component that has flaps (else 0).
   virtual double flap_travel_rad() const { return 0.0; }
+  /// For a piston engine: the mixture lever setting of its best power at this air density.
+  virtual std::optional<double> best_power_mixture(double /*density_kg_m3*/) const { return std::nullopt; }
   /// Adds what the component shows on the panel at this state (engine speed, power, ...).
   virtual void read(const FlightConditions& /*c*/, std::span<const double> /*continuous*/,
                     std::span<const double> /*discrete*/, ComponentReadings& /*readings*/) const {}

@@ -17,6 +17,10 @@
 //  - The constants of (2.214), (2.216) and (2.217) are those of Allerton's 2700 rpm engine. For another
 //    rated speed the engine speed is scaled by 2700 / rated rpm (identical for the IO-320).
 //  - The spec leaves the power factor F_p(FAR) to [8]; see power_factor().
+//  - (2.215)'s 0.1 at full rich, sea level, is a parameter (full_rich_fuel_air_ratio, default 0.1):
+//    a carburettor's full-rich setting is the maker's. At 0.1 the engine runs 30 % rich of best power
+//    and loses 5-10 % of its power (JSBSim's mixture-efficiency table gives 0.93 there), which the
+//    handbook's full-rich climb figures do not show.
 // Checked for dimensions: (2.214) Pa + Pa/rpm * rpm; (2.216) W * Pa * (1/(Pa rpm) * rpm); (2.217)
 // W * (1/rpm) * rpm^2/rpm. All consistent; with F_p = 1 they give P_N = 0.997 P_max at 2700 rpm,
 // full throttle, sea level ISA. Note that the friction (2.217) is then 41 % of the static power: power
@@ -33,6 +37,7 @@ struct PistonEngineParameters {
   double rated_omega_rad_s = 0.0;         // engine speed of P_max; (2.214)-(2.217) are written for 2700 rpm
   double min_manifold_pressure_Pa = 0.0;  // MAP clamp, e.g. 10 inHg for the IO-320
   double max_manifold_pressure_Pa = 0.0;  // e.g. 28.5 inHg
+  double full_rich_fuel_air_ratio = 0.1;  // FAR at full rich, sea-level density: (2.215)'s 0.1 unless the file says
   double bsfc_kg_per_J = 0.0;             // brake specific fuel consumption at the best-power mixture
                                           // (JSBSim's <bsfc> is read by FGPiston as an indicated SFC)
   double single_magneto_loss = 0.0;       // fraction of the combustion power lost on one magneto
@@ -65,6 +70,7 @@ class PistonEngine {
   static constexpr double kLeanLimitFar = 0.050;
   static constexpr double kRichLimitFar = 0.125;
   static constexpr double kSpecRatedRpm = 2700.0;  // the engine of (2.214)-(2.217)
+  static constexpr double kSpecFullRichFar = 0.1;  // (2.215) at full rich and sea-level density
 
   explicit PistonEngine(const PistonEngineParameters& p);  // throws std::invalid_argument
 
@@ -75,10 +81,17 @@ class PistonEngine {
 
   /// (2.214), clamped to [min, max] MAP.
   double manifold_pressure_Pa(double throttle, double omega_rad_s, double ambient_pressure_Pa) const;
-  /// (2.215), with the lever direction corrected (see above).
-  static double fuel_air_ratio(double mixture, double density_kg_m3);
+  /// (2.215), with the lever direction corrected (see above), for a full-rich FAR (spec: 0.1).
+  static double fuel_air_ratio(double mixture, double density_kg_m3, double full_rich_far = kSpecFullRichFar);
   /// The mixture lever setting that gives the best-power FAR at this density (1 if even full rich is leaner).
-  static double best_power_mixture(double density_kg_m3);
+  static double best_power_mixture(double density_kg_m3, double full_rich_far = kSpecFullRichFar);
+  /// The same two for this engine's carburettor.
+  double fuel_air_ratio_of(double mixture, double density_kg_m3) const {
+    return fuel_air_ratio(mixture, density_kg_m3, p_.full_rich_fuel_air_ratio);
+  }
+  double best_power_mixture_of(double density_kg_m3) const {
+    return best_power_mixture(density_kg_m3, p_.full_rich_fuel_air_ratio);
+  }
   /// F_p: 1 at kBestPowerFar, 0 at and beyond the lean and rich limits.
   static double power_factor(double fuel_air_ratio);
 

@@ -49,6 +49,9 @@ class PropulsionUnit final : public ForceModel {
 
   void read(const FlightConditions& c, std::span<const double> continuous, std::span<const double> discrete,
             ComponentReadings& readings) const override;
+  std::optional<double> best_power_mixture(double density_kg_m3) const override {
+    return engine_.best_power_mixture_of(density_kg_m3);
+  }
   /// What the engine and the propeller do at this state (for instruments and tests).
   struct Output {
     PistonEngineOutput engine;

@@ -30,7 +30,8 @@ struct Scenario {
   InitialConditions initial;   // given, or solved from a <trimmed_start> when the file is read
   Controls controls;           // the cockpit's settings for the run: the trim's, or the defaults
   std::vector<ScenarioEvent> events;  // what the scenario's pilot does (scenario_pilot.h)
-  std::optional<double> total_mass_kg;  // <loading>: the vehicle loaded to this mass (at its CG)
+  Loading loading;                      // <loading>: stations and fuel, within the aircraft's limits
+  std::optional<double> total_mass_kg;  // <loading><total_mass>: then brought to this mass at its CG
   double duration_s = 0.0;
   double step_s = 0.0;
   double output_interval_s = 0.0;

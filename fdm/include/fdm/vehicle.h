@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fdm/force_model.h"
+#include "fdm/loading.h"
 #include "fdm/mass.h"
 
 namespace fdm {
@@ -30,7 +31,7 @@ class Vehicle {
  public:
   Vehicle(std::string name, std::vector<MassElement> mass_elements,
           std::vector<std::unique_ptr<ForceModel>> force_models, Limits limits = {},
-          std::vector<FuelTank> tanks = {});
+          std::vector<FuelTank> tanks = {}, std::vector<Station> stations = {}, LoadLimits load_limits = {});
 
   const std::string& name() const { return name_; }
   /// With the tanks at their initial contents.
@@ -40,6 +41,13 @@ class Vehicle {
   const std::vector<FuelTank>& fuel_tanks() const { return tanks_; }
   const std::vector<MassElement>& mass_elements() const { return mass_elements_; }
   const Limits& limits() const { return limits_; }
+  /// Seats and baggage areas, at the masses the vehicle is loaded with.
+  const std::vector<Station>& stations() const { return stations_; }
+  const LoadLimits& load_limits() const { return load_limits_; }
+  /// Loaded as asked (fuel_tanks()[i].initial_kg becomes the tank's start): throws LoadingError
+  /// for a name the vehicle lacks or a mass beyond a station's, a tank's, the total's or the
+  /// centre-of-mass envelope's limit (fdm/src/loading.cpp).
+  Vehicle with_loading(const Loading& loading) const;
   /// The same vehicle with other mass elements (another loading); the components are shared.
   Vehicle with_mass_elements(std::vector<MassElement> elements) const;
   /// Loaded to a total mass: the difference as a point mass at the centre of mass, so that the
@@ -58,6 +66,9 @@ class Vehicle {
   /// The flaps' full travel (the largest of the components'), 0 without flaps: the deflection at
   /// Controls::flaps = 1.
   double flap_travel_rad() const;
+  /// The mixture setting of best power at this density: its first engine's, or (2.215)'s with the
+  /// spec's carburettor when no component says.
+  double best_power_mixture(double density_kg_m3) const;
   /// What the components show on the panel at this state.
   ComponentReadings read(const FlightConditions& c, const ComponentStates& continuous,
                          std::span<const double> discrete) const;
@@ -78,12 +89,14 @@ class Vehicle {
   std::string name_;
   std::vector<MassElement> mass_elements_;
   std::vector<FuelTank> tanks_;
-  MassSums dry_;  // the elements without the fuel
+  std::vector<Station> stations_;
+  LoadLimits load_limits_;
+  MassSums dry_;  // the elements and the stations, without the fuel
   MassProperties mass_;
   std::vector<std::shared_ptr<const ForceModel>> force_models_;  // immutable: shared by loadings
   Limits limits_;
   void initialize(ComponentStates& x, std::vector<double>& d, bool in_flight) const;
-  static MassSums sums_of(const std::vector<MassElement>& elements);
+  static MassSums sums_of(const std::vector<MassElement>& elements, const std::vector<Station>& stations);
 
   // Where each model's states start in the vehicle's state vectors.
   struct Slice {
