@@ -61,6 +61,9 @@ osg::ref_ptr<osg::Image> OffscreenRenderer::render(scene::Scene& scene, const fd
   osg::ref_ptr<osg::Image> img = new osg::Image;
   img->allocateImage(width_, height_, 1, GL_RGBA, GL_UNSIGNED_BYTE);
   std::memcpy(img->data(), context_->buffer.data(), context_->buffer.size());
+  // Opaque: blending (a rotor disc) and vertex colours' alpha (hangar doors) leave the buffer's
+  // alpha below 1, and a viewer would show the page through the PNG there.
+  for (std::size_t k = 3; k < context_->buffer.size(); k += 4) img->data()[k] = 255;
   img->setOrigin(osg::Image::BOTTOM_LEFT);
   return img;
 }
