@@ -42,7 +42,14 @@ GroundEffectFactors HalfWing::ground_effect(double height_m) const {
 }
 
 double HalfWing::height_above_ground_m(const FlightConditions& c) const {
-  if (c.terrain == nullptr) return std::numeric_limits<double>::infinity();
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  if (c.terrain == nullptr) return kInfinity;
+  // Beyond the tables' last h/b the factors hold their end values: above the highest ground by
+  // more than that (and the centre's distance from the origin) the terrain need not be asked.
+  const HalfWingData::GroundEffect& g = d_.ground_effect;
+  const double reach_m = g.span_m * std::max(g.lift_factor.last_breakpoint(), g.drag_factor.last_breakpoint());
+  if (c.position.height_m - d_.aerodynamic_centre_body_m.norm() - c.terrain->highest_elevation_m() > reach_m)
+    return kInfinity;
   const Eigen::Vector3d r_ned = c.T_body_from_ned.transpose() * d_.aerodynamic_centre_body_m;
   const Geodetic ac = geodetic_at_offset(c, r_ned);
   return ac.height_m - c.terrain->at(ac).elevation_m;

@@ -105,6 +105,7 @@ HeightfieldTerrain::HeightfieldTerrain(const HeightfieldParameters& p)
   m_per_rad_lon_ = a / w * std::cos(p.airfield.reference.latitude_rad);
   water_level_m_ = p.airfield.reference.height_m - 4.0;
   generate();
+  highest_m_ = *std::max_element(h_.begin(), h_.end());
 }
 
 Eigen::Vector2d HeightfieldTerrain::local_from_geodetic(double latitude_rad, double longitude_rad) const {

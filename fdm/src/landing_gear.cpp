@@ -66,8 +66,10 @@ GearContact LandingGearLeg::evaluate(const FlightConditions& c, std::span<const 
   const Eigen::Matrix3d T_ned_from_body = c.T_body_from_ned.transpose();
   const Eigen::Vector3d re = T_ned_from_body * p_.contact_body_m;  // NED from the body origin
 
-  // The terrain under the unloaded wheel.
+  // The terrain under the unloaded wheel, unless the wheel is above the highest ground (1 m
+  // covers the Earth's curvature over the leg's length many times over).
   const double h = c.position.height_m;
+  if (h - re.z() > c.terrain->highest_elevation_m() + 1.0) return g;
   const Geodetic w = geodetic_at_offset(c, re);
   const TerrainSample ts = c.terrain->at(w);
   if (ts.surface == Surface::Water) return g;  // flotation is not the wheels' business

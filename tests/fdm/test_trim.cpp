@@ -167,6 +167,19 @@ TEST(C172Handbook, MaximumLevelSpeed) {
   EXPECT_LE(r.tas_mps / kt_mps, 126.0);
 }
 
+// Handbook: rate of climb at 73 KIAS, full throttle, full rich, 2400 lb, sea level ISA: 700 ft/min
+// (C172P POH section 5, maximum rate of climb); the band is +- 100 ft/min.
+TEST(C172Handbook, RateOfClimbAt73Kias) {
+  const fdm::Environment env = in_the_air();
+  fdm::TrimTarget t;
+  t.throttle = 1.0;
+  t.tas_mps = 73.0 * kt_mps;  // calibrated = true at sea level ISA
+  t.controls.mixture = 1.0;
+  const fdm::TrimResult r = fdm::trim(c172()->with_total_mass(kHandbookMass_kg), env, t);
+  ASSERT_TRUE(r.converged) << r.failure;
+  EXPECT_NEAR(r.climb_mps / kFt * 60.0, 700.0, 100.0);
+}
+
 }  // namespace
 
 namespace {

@@ -571,69 +571,108 @@
         </starter>
       </piston_engine>
       <propeller>
-        <diameter unit="in">75</diameter>  <!-- jsbsim_propellers_summary.csv prop_75in2f diameter 75 IN -->
-        <!-- prop_75in2f_C_THRUST.csv, copied unchanged -->
+        <diameter unit="in">75</diameter>  <!-- the 1C160/DTM7557 (and jsbsim_propellers_summary.csv prop_75in2f): 75 in -->
+        <!-- The 172P's propeller is a McCauley 1C160/DTM7557: 75 in, two blades, 57 in of pitch (the model's
+             last digits), a blade angle at 0.75 R of atan(57 / (0.75 pi 75)) = 17.9 deg. prop_75in2f, which
+             the JSBSim c172p uses, is a 22 deg blade (70 in of pitch: a cruise propeller, the angle of
+             prop_Clark_Y7570's McCauley 7570); with it the climb at 73 KIAS was 464 ft/min at best power
+             (handbook 700). The tables below are the Clark-Y family of refdata propC10v_C_THRUST.csv and
+             propC10v_C_POWER.csv (JSBSim's "Clark Y 0.10 t/c", consistent with NACA TR-640's Clark-Y
+             propellers), interpolated linearly in the blade angle between their 19 and 23 deg columns at
+             beta = 20.5 deg. beta is the one calibrated number of the propeller: it sets the static
+             full-throttle rpm at sea level, full rich, to 2323, the middle of the handbook's 2250-2400
+             (the band allows 19.8-21.2 deg; at the nominal 17.9 deg the Clark-Y model blade absorbs less
+             power at rest than the real one, and the static rpm is 2556). The climb
+             (601 ft/min) and the maximum level speed (122 KTAS at 2660 rpm) are then predictions
+             (docs/validation.md). -->
+        <!-- propC10v C_THRUST at 20.5 deg -->
         <thrust_coefficient>
           <table x="J">
-            0.0 0.073
-            0.1 0.073
-            0.2 0.072
-            0.3 0.071
-            0.4 0.069
-            0.5 0.066
-            0.6 0.062
-            0.7 0.055
-            0.8 0.045
-            0.9 0.034
-            1.0 0.024
-            1.1 0.013
-            1.2 -0.006
-            1.3 -0.013
-            1.4 -0.024
-            1.5 -0.034
-            1.6 -0.045
-            1.7 -0.055
-            1.8 -0.062
-            1.9 -0.066
-            2.0 -0.069
-            2.1 -0.071
-            2.2 -0.072
-            2.3 -0.073
-            5.0 -0.073
+            0.10 0.08950
+            0.15 0.08995
+            0.20 0.08959
+            0.25 0.08863
+            0.30 0.08712
+            0.35 0.08522
+            0.40 0.08306
+            0.45 0.07971
+            0.50 0.07594
+            0.55 0.07157
+            0.60 0.06619
+            0.65 0.05995
+            0.70 0.05332
+            0.75 0.04587
+            0.80 0.03889
+            0.85 0.03211
+            0.90 0.01497
+            0.95 0.00715
+            1.00 -0.00013
+            1.05 -0.00802
+            1.10 -0.01530
+            1.15 -0.02199
+            1.20 -0.02912
+            1.25 -0.03637
+            1.30 -0.04263
+            1.35 -0.04894
+            1.40 -0.05425
+            1.45 -0.06169
+            1.50 -0.06663
+            1.55 -0.06969
+            1.60 -0.07175
+            1.65 -0.07362
+            1.70 -0.07512
+            1.75 -0.07812
+            1.80 -0.07963
+            1.85 -0.08000
+            1.90 -0.08000
+            1.95 -0.08000
+            2.00 -0.08000
+            3.00 -0.08000
+            4.00 -0.08000
           </table>
         </thrust_coefficient>
-        <!-- prop_75in2f_C_POWER.csv, copied unchanged -->
+        <!-- propC10v C_POWER at 20.5 deg -->
         <power_coefficient>
           <table x="J">
-            0.0 0.0660
-            0.1 0.0700
-            0.2 0.0700
-            0.3 0.0660
-            0.4 0.0600
-            0.5 0.0530
-            0.6 0.0501
-            0.7 0.0469
-            0.8 0.0426
-            0.9 0.0360
-            1.0 0.0282
-            1.1 0.0191
-            1.2 0.0155
-            1.3 0.0191
-            1.4 0.0282
-            1.5 0.0360
-            1.6 0.0426
-            1.7 0.0469
-            1.8 0.0501
-            1.9 0.0516
-            2.0 0.0525
-            2.1 0.0525
-            2.2 0.0522
-            2.3 0.0511
-            2.4 0.0504
-            5.0 0.0493
+            0.10 0.06134
+            0.15 0.06087
+            0.20 0.06044
+            0.25 0.05981
+            0.30 0.05894
+            0.35 0.05829
+            0.40 0.05786
+            0.45 0.05729
+            0.50 0.05674
+            0.55 0.05584
+            0.60 0.05410
+            0.65 0.05147
+            0.70 0.04788
+            0.75 0.04361
+            0.80 0.03904
+            0.85 0.03400
+            0.90 0.02479
+            0.95 0.02155
+            1.00 0.02059
+            1.05 0.02190
+            1.10 0.02290
+            1.15 0.02363
+            1.20 0.02606
+            1.25 0.02987
+            1.30 0.03528
+            1.35 0.04015
+            1.45 0.04421
+            1.55 0.04935
+            1.65 0.05335
+            1.75 0.05625
+            1.85 0.05754
+            1.95 0.05755
+            2.04 0.05767
+            3.00 0.06044
+            4.00 0.06140
           </table>
         </power_coefficient>
-        <!-- prop_75in2f_CT_MACH.csv -->
+        <!-- prop_75in2f_CT_MACH.csv (propC10v has no Mach tables; at 2700 rpm the tip Mach number is 0.79,
+             below both tables' 0.85, so they do not act in the envelope) -->
         <thrust_factor>
           <table x="tip_mach">
             0.85 1.0

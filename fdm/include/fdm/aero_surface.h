@@ -45,6 +45,8 @@ class Coefficient {
   static Coefficient constant(double value) { return Coefficient(Table1D({0.0}, {value})); }
   double operator()(double x) const { return table_ ? (*table_)(x) : 0.0; }
   bool empty() const { return !table_.has_value(); }
+  /// The last breakpoint (0 when empty): beyond it the coefficient holds its end value.
+  double last_breakpoint() const { return table_ ? table_->x().values().back() : 0.0; }
 
  private:
   std::optional<Table1D> table_;

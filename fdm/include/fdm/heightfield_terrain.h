@@ -58,6 +58,9 @@ class HeightfieldTerrain final : public Terrain {
   explicit HeightfieldTerrain(const HeightfieldParameters& p);
 
   TerrainSample at(const Geodetic& where) const override;
+  /// The highest node: the triangles interpolate between nodes and the edges hold, so no answer of
+  /// at() is higher.
+  double highest_elevation_m() const override { return highest_m_; }
 
   /// The chart: local plane coordinates of a latitude and longitude, and back.
   Eigen::Vector2d local_from_geodetic(double latitude_rad, double longitude_rad) const;
@@ -90,7 +93,7 @@ class HeightfieldTerrain final : public Terrain {
 
   HeightfieldParameters p_;
   int n_;
-  double m_per_rad_lat_, m_per_rad_lon_, water_level_m_;
+  double m_per_rad_lat_, m_per_rad_lon_, water_level_m_, highest_m_ = 0.0;
   std::vector<double> h_;
   std::vector<LandCover> cover_;
   std::vector<Surface> cell_surface_;  // natural surface of each cell (paved areas on top)

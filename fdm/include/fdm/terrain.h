@@ -3,6 +3,7 @@
 // world. Flat by default; the renderer's heightfield will answer through the same interface, so
 // the wheels touch the ground that is drawn.
 #include <cstdint>
+#include <limits>
 
 #include <Eigen/Core>
 
@@ -26,6 +27,9 @@ class Terrain {
   /// The ground at a geodetic latitude and longitude. Pure and thread-safe: the FDM calls it
   /// from its derivative.
   virtual TerrainSample at(const Geodetic& where) const = 0;
+  /// No point of the ground is higher than this (above the ellipsoid): a wheel or a wing higher
+  /// up need not ask at(). +infinity when the terrain cannot say.
+  virtual double highest_elevation_m() const { return std::numeric_limits<double>::infinity(); }
 };
 
 /// A level surface at a constant height above the ellipsoid (it follows the ellipsoid's curvature).
@@ -39,6 +43,7 @@ class FlatTerrain final : public Terrain {
     s.surface = surface_;
     return s;
   }
+  double highest_elevation_m() const override { return elevation_m_; }
 
  private:
   double elevation_m_;
