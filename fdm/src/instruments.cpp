@@ -1,6 +1,8 @@
 #include "fdm/instruments.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace fdm {
 namespace {
@@ -44,6 +46,27 @@ double true_airspeed_from_calibrated_mps(double cas_mps, const AtmosphereState& 
   return 0.5 * (lo + hi) * air.speed_of_sound_mps;
 }
 
+double structure_depth_m(const Vehicle& v, const FlightConditions& c) {
+  double depth = -std::numeric_limits<double>::infinity();
+  for (const MassElement& e : v.mass_elements()) depth = std::max(depth, c.T_body_from_ned.col(2).dot(e.cm_body_m));
+  return depth;
+}
+
+namespace {
+// The terrain is sampled under the body origin only: over the few metres an airframe spans the
+// ground is taken as a plane at that elevation (as the gear takes the ellipsoid, landing_gear.h).
+void fill_clearances(const Simulation& sim, const FlightConditions& c, InstrumentData& d) {
+  const Terrain* t = sim.environment().terrain.get();
+  if (!t) {
+    d.height_above_ground_m = d.structure_clearance_m = std::numeric_limits<double>::infinity();
+    return;
+  }
+  const Geodetic where = c.position.geodetic();
+  d.height_above_ground_m = where.height_m - t->at(where).elevation_m;
+  d.structure_clearance_m = d.height_above_ground_m - structure_depth_m(sim.vehicle(), c);
+}
+}  // namespace
+
 InstrumentData instrument_data(const Simulation& sim) { return instrument_data(sim, sim.controls()); }
 
 InstrumentData instrument_data(const Simulation& sim, const Controls& controls) {
@@ -79,6 +102,7 @@ InstrumentData instrument_data(const Simulation& sim, const Controls& controls) 
   d.fuel_flow_kg_s = r.fuel_flow_kg_s;
   d.fuel_kg = sim.fuel_total_kg();
   d.wheels_on_ground = r.wheels_on_ground;
+  fill_clearances(sim, c, d);
   return d;
 }
 

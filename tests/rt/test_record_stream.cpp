@@ -99,11 +99,13 @@ TEST(RecordStream, ARecorderThatFallsBehindLosesRecordsAndTheyAreCounted) {
   Runtime rt(flightsim::test::simulation(flightsim::test::vehicle("body", 2.0)), config(20, 5), &clock);
   rt.start();
   rt.join();
-  EXPECT_EQ(rt.snapshot().telemetry.record_overruns, 16u);  // 21 records (start and 20 steps), 5 kept
+  // 22 records (the start's state and moment, 20 steps), 5 kept: serials 0, 0, 1, 2, 3.
+  EXPECT_EQ(rt.snapshot().telemetry.record_overruns, 17u);
   for (std::uint64_t i = 0; i < 5; ++i) {
     const auto r = rt.next_record();
     ASSERT_TRUE(r.has_value());
-    EXPECT_EQ(serial_of(*r), i);
+    EXPECT_EQ(serial_of(*r), i == 0 ? 0 : i - 1);
+    EXPECT_EQ(std::holds_alternative<fdm::rt::MomentRecord>(*r), i == 1);
   }
   EXPECT_FALSE(rt.next_record().has_value());
 }
@@ -146,7 +148,7 @@ TEST(RecordStream, TheFdmThreadAllocatesNothingWhileItStepsAndRecords) {
   EXPECT_EQ(seen[wakes - 1], seen[2]) << "allocations on the FDM thread while stepping";
   std::size_t records = 0;
   while (rt.next_record()) ++records;
-  EXPECT_EQ(records, 61u);  // it did record: the start and 60 steps
+  EXPECT_EQ(records, 62u);  // it did record: the start's state and moment, and 60 steps
 }
 
 }  // namespace

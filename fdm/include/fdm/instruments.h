@@ -33,6 +33,11 @@ struct InstrumentData {
   double fuel_flow_kg_s = 0.0;
   double fuel_kg = 0.0;                 // in all tanks
   int wheels_on_ground = 0;             // landing-gear legs in contact
+  /// Over the terrain under the body origin: the origin's height, and the lowest centre of a
+  /// mass element (the structure's clearance; below zero a part of the airframe is in the
+  /// ground). +infinity without a terrain.
+  double height_above_ground_m = 0.0;
+  double structure_clearance_m = 0.0;
   std::uint32_t warnings = kWarningNone;
 };
 
@@ -41,6 +46,10 @@ struct InstrumentData {
 double calibrated_airspeed_mps(double mach, double static_pressure_Pa);
 /// The inverse: the true airspeed at which the pitot tube reads a calibrated airspeed in this air.
 double true_airspeed_from_calibrated_mps(double cas_mps, const AtmosphereState& air);
+
+/// The lowest centre of the vehicle's mass elements below the body origin [m] (positive down),
+/// with the attitude of `c`: how far down the structure reaches.
+double structure_depth_m(const Vehicle& v, const FlightConditions& c);
 
 InstrumentData instrument_data(const Simulation& sim);
 /// The same with other inputs than those of the last step (a trimmed state before it is flown).

@@ -168,7 +168,7 @@ void put_command(ByteWriter& w, const rt::CommandRecord& c) {
 rt::CommandRecord get_command(ByteReader& r) {
   rt::CommandRecord c;
   c.serial = r.u64();
-  c.kind = static_cast<rt::Command::Kind>(r.below(8, "command"));
+  c.kind = static_cast<rt::Command::Kind>(r.below(10, "command"));
   c.accepted = r.below(2, "accepted flag") != 0;
   c.value = r.f64();
   const std::uint8_t f = r.below(8, "freezes");
@@ -187,7 +187,7 @@ void put_event(ByteWriter& w, const rt::EventRecord& e) {
 rt::EventRecord get_event(ByteReader& r) {
   rt::EventRecord e;
   e.serial = r.u64();
-  e.event.kind = static_cast<rt::EventKind>(r.below(4, "event"));
+  e.event.kind = static_cast<rt::EventKind>(r.below(6, "event"));
   e.event.time_s = r.f64();
   e.event.value = r.f64();
   e.event.limit = r.f64();
@@ -213,6 +213,37 @@ rt::FaultRecord get_fault(ByteReader& r) {
   f.fault.value = r.f64();
   f.fault.inputs = get_controls(r, Controls{});
   return f;
+}
+
+void put_moment(ByteWriter& w, const rt::MomentRecord& r) {
+  const rt::Moment& m = r.moment;
+  w.u64(r.serial);
+  w.u8(r.complete);
+  w.u64(m.step);
+  put_state(w, m.state);
+  w.u8(static_cast<std::uint8_t>(m.discrete_count));
+  put_vec(w, m.discrete.data(), static_cast<int>(m.discrete_count));
+  w.u8(static_cast<std::uint8_t>(m.tank_count));
+  put_vec(w, m.fuel_kg.data(), static_cast<int>(m.tank_count));
+  put_controls(w, m.controls, Controls{});
+  w.u8(static_cast<std::uint8_t>(m.freezes.position | m.freezes.attitude << 1 | m.freezes.fuel << 2));
+}
+
+rt::MomentRecord get_moment(ByteReader& r) {
+  rt::MomentRecord out;
+  rt::Moment& m = out.moment;
+  out.serial = r.u64();
+  out.complete = r.below(2, "moment complete flag") != 0;
+  m.step = r.u64();
+  get_state(r, m.state);
+  m.discrete_count = r.below(rt::kMaxDiscreteStates + 1, "discrete state count");
+  get_vec(r, m.discrete.data(), static_cast<int>(m.discrete_count));
+  m.tank_count = r.below(rt::kMaxFuelTanks + 1, "fuel tank count");
+  get_vec(r, m.fuel_kg.data(), static_cast<int>(m.tank_count));
+  m.controls = get_controls(r, Controls{});
+  const std::uint8_t f = r.below(8, "freezes");
+  m.freezes = {(f & 1) != 0, (f & 2) != 0, (f & 4) != 0};
+  return out;
 }
 
 }  // namespace fdm::record::codec

@@ -28,6 +28,9 @@ rt::CommandRecord get_command(ByteReader& r);
 void put_event(ByteWriter& w, const rt::EventRecord& e);
 rt::EventRecord get_event(ByteReader& r);
 void put_fault(ByteWriter& w, const rt::FaultRecord& f);
+/// The complete moment (format version 2).
+void put_moment(ByteWriter& w, const rt::MomentRecord& m);
+rt::MomentRecord get_moment(ByteReader& r);
 rt::FaultRecord get_fault(ByteReader& r);
 
 /// Flags of a step record: which of the delta-coded fields are present.

@@ -13,6 +13,8 @@ const char* to_string(rt::EventKind k) {
     case rt::EventKind::UnderG: return "under-g";
     case rt::EventKind::Overspeed: return "overspeed";
     case rt::EventKind::GroundImpact: return "ground impact";
+    case rt::EventKind::HardLanding: return "hard landing";
+    case rt::EventKind::StructureStrike: return "structure strike";
   }
   return "event";
 }
@@ -28,6 +30,8 @@ const char* to_string(rt::Command::Kind k) {
     case K::SetFreezes: return "freezes";
     case K::ChangeVehicle: return "change of vehicle";
     case K::Shutdown: return "shutdown";
+    case K::Restore: return "restore";
+    case K::RecordMoment: return "moment";
   }
   return "command";
 }
@@ -61,6 +65,9 @@ void ChunkEncoder::add(const rt::StreamRecord& r) {
         } else if constexpr (std::is_same_v<T, rt::CommandRecord>) {
           w.u8(static_cast<std::uint8_t>(RecordType::Command));
           codec::put_command(w, rec);
+        } else if constexpr (std::is_same_v<T, rt::MomentRecord>) {
+          w.u8(static_cast<std::uint8_t>(RecordType::Moment));
+          codec::put_moment(w, rec);
         } else if constexpr (std::is_same_v<T, rt::EventRecord>) {
           w.u8(static_cast<std::uint8_t>(RecordType::Event));
           codec::put_event(w, rec);

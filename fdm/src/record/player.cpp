@@ -45,7 +45,7 @@ void Player::collect_marks() {
   for (const auto& e : rec_->events) marks_.push_back({rec_->timeline_s(e.serial), to_string(e.event.kind)});
   for (const auto& f : rec_->faults) marks_.push_back({rec_->timeline_s(f.serial), std::string("fault: ") + f.fault.variable.data()});
   for (const auto& c : rec_->commands)
-    if (c.kind == rt::Command::Kind::Reset || c.kind == rt::Command::Kind::Reposition)
+    if (c.kind == rt::Command::Kind::Reset || c.kind == rt::Command::Kind::Reposition || c.kind == rt::Command::Kind::Restore)
       marks_.push_back({rec_->timeline_s(c.serial), to_string(c.kind)});
   std::stable_sort(marks_.begin(), marks_.end(), [](const Mark& a, const Mark& b) { return a.time_s < b.time_s; });
 }
@@ -160,6 +160,12 @@ void Player::publish() {
   rt::Snapshot s = snapshot_at(t_);
   s.sequence = ++published_;
   channel_.store(s);
+}
+
+MomentAt Player::moment() const {
+  Simulation start = derive_;  // the recording's simulation; reset() puts it at the header's start
+  start.reset();
+  return moment_at(*rec_, std::move(start), frame_at(t_));
 }
 
 }  // namespace fdm::record

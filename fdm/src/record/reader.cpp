@@ -31,10 +31,11 @@ std::size_t read_header(std::span<const std::uint8_t> b, const std::filesystem::
                     b.size() < kMagic.size() ? std::to_string(b.size()) + " bytes" : "other bytes at offset 0");
   ByteReader pre(b.subspan(8, 8));
   const std::uint16_t version = pre.u16();
-  pre.u16();  // flags: none defined in version 1
+  pre.u16();  // flags: none defined
   const std::uint32_t length = pre.u32();
-  if (version != kVersion)
-    throw FileError(name, 0, "", "recording format version " + std::to_string(kVersion), "version " + std::to_string(version));
+  if (version < kOldestVersion || version > kVersion)
+    throw FileError(name, 0, "", "recording format version " + std::to_string(kOldestVersion) + " to " + std::to_string(kVersion),
+                    "version " + std::to_string(version));
   if (length > kMaxHeaderBytes || b.size() - kPreambleBytes < std::size_t{length} + 4)
     throw FileError(name, 0, "", "a header of " + std::to_string(length) + " bytes and its CRC at offset 16",
                     "a file of " + std::to_string(b.size()) + " bytes");
@@ -61,6 +62,7 @@ struct ChunkContents {
   std::vector<rt::CommandRecord> commands;
   std::vector<rt::EventRecord> events;
   std::vector<rt::FaultRecord> faults;
+  std::vector<rt::MomentRecord> moments;
   std::vector<rt::StreamRecord> log;
   std::optional<EndRecord> end;
 };
@@ -87,11 +89,12 @@ class ChunkDecoder {
       case RecordType::Command: return ordered(codec::get_command(r), out_.commands);
       case RecordType::Event: return ordered(codec::get_event(r), out_.events);
       case RecordType::Fault: return ordered(codec::get_fault(r), out_.faults);
+      case RecordType::Moment: return ordered(codec::get_moment(r), out_.moments);
       case RecordType::End:
         out_.end = EndRecord{r.u64(), r.u64()};
         return;
     }
-    throw DecodeError("a record type from 1 to 5", std::to_string(type));
+    throw DecodeError("a record type from 1 to 6", std::to_string(type));
   }
 
   // Commands, events and faults come after the step they follow.
@@ -149,6 +152,7 @@ void merge(Recording& rec, ChunkContents& c) {
   append(rec.commands, c.commands);
   append(rec.events, c.events);
   append(rec.faults, c.faults);
+  append(rec.moments, c.moments);
   append(rec.log, c.log);
   if (c.end) rec.end = c.end;
 }

@@ -28,12 +28,33 @@ void Recorder::start() {
   writer_ = std::make_unique<RecordingWriter>(*sink_, header_);
   if (!writer_->ok()) return fail();
   status_.store(Status::Recording, std::memory_order_release);
+  // A flight under way: ask for the moment it is at. A runtime not started yet hands over its
+  // starting moment by itself.
+  if (runtime_.joinable()) runtime_.send(rt::Command::record_moment());
   thread_ = std::thread([this] { run(); });
+}
+
+// The file starts at the first complete moment; what came before it is not part of this flight's
+// record. The moment's state is also the recording's first frame.
+bool Recorder::take(const rt::StreamRecord& r) {
+  const auto* m = std::get_if<rt::MomentRecord>(&r);
+  if (!started_ && !m) return false;
+  writer_->add(r);
+  if (!started_) {
+    rt::StepRecord first;
+    first.serial = m->serial;
+    first.step = m->moment.step;
+    first.inputs = m->moment.controls;
+    first.state = m->moment.state;
+    writer_->add(rt::StreamRecord(first));
+    started_ = true;
+  }
+  return true;
 }
 
 bool Recorder::drain() {
   while (auto r = runtime_.next_record()) {
-    writer_->add(*r);
+    if (!take(*r)) continue;
     std::visit([this](const auto& rec) { last_serial_ = rec.serial; }, *r);
     records_.fetch_add(1, std::memory_order_relaxed);
     if (writer_->pending_bytes() >= options_.max_chunk_bytes && !writer_->seal()) return false;

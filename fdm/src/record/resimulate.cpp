@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "fdm/rt/moment.h"
 #include "fdm/rt/step.h"
 
 namespace fdm::record {
@@ -59,9 +60,45 @@ class Replayer {
       if (std::visit([](const auto& x) { return x.serial; }, r) > serial) break;
       if (const auto* c = std::get_if<rt::CommandRecord>(&r); c && !apply(*c, incomplete)) return false;
       if (const auto* f = std::get_if<rt::FaultRecord>(&r); f && !fault_again(*f, incomplete)) return false;
+      if (const auto* m = std::get_if<rt::MomentRecord>(&r); m && restore_pending_) {
+        restore_pending_ = false;
+        if (!restore(*m, incomplete)) return false;
+      }
     }
     return true;
   }
+
+  // A recording that starts with a moment starts from it (one started in mid-flight needs it;
+  // one started with the flight holds its initial state, which the simulation is already at).
+  bool start(std::uint64_t first_serial, std::string& incomplete) {
+    const auto* m = rec_.log.empty() ? nullptr : std::get_if<rt::MomentRecord>(&rec_.log.front());
+    if (m && m->serial == first_serial) {
+      ++next_;
+      if (first_serial == 0 && !rt::restore_supported()) return true;
+      return restore(*m, incomplete);
+    }
+    if (first_serial == 0) return true;
+    incomplete = "the recording does not start at the initial state (its first frame is step " +
+                 std::to_string(first_serial) + ") and holds no complete moment to start from (a version 1 file)";
+    return false;
+  }
+
+  bool restore(const rt::MomentRecord& m, std::string& incomplete) {
+    const std::string why = m.complete ? rt::misfit(sim_, m.moment) : "the vehicle has more internal states than a recording holds";
+    if (!why.empty()) {
+      incomplete = "the moment after step " + std::to_string(m.serial) + " cannot be restored: " + why;
+      return false;
+    }
+    if (!rt::restore_supported()) {
+      incomplete = "the moment after step " + std::to_string(m.serial) + " cannot be restored by this build";
+      return false;
+    }
+    rt::restore(sim_, m.moment);
+    freezes_ = m.moment.freezes;
+    return true;
+  }
+
+  const rt::Freezes& freezes() const { return freezes_; }
 
   bool apply(const rt::CommandRecord& c, std::string& incomplete) {
     if (!c.accepted) return true;
@@ -69,6 +106,7 @@ class Replayer {
       case rt::Command::Kind::Reset: sim_.reset(); break;
       case rt::Command::Kind::Reposition: sim_.reposition(rt::from_plain(c.initial)); break;
       case rt::Command::Kind::SetFreezes: freezes_ = c.freezes; break;
+      case rt::Command::Kind::Restore: restore_pending_ = true; break;  // the moment record follows
       case rt::Command::Kind::ChangeVehicle:
         incomplete = "a change of vehicle (to \"" + std::string(c.vehicle_name.data()) + "\") after step " +
                      std::to_string(c.serial) + " cannot be re-run";
@@ -103,38 +141,64 @@ class Replayer {
   Simulation& sim_;
   rt::Freezes freezes_;
   std::size_t next_ = 0;
+  bool restore_pending_ = false;
 };
+
+// Runs the recording from its start up to frame `last`, calling `at_frame(i)` at each frame
+// (false stops the walk). Returns why it stopped early, or empty.
+template <class AtFrame>
+std::string walk(const Recording& rec, Replayer& replay, std::size_t last, AtFrame&& at_frame) {
+  std::string incomplete;
+  if (rec.frames.empty()) return "the recording has no frames";
+  if (!replay.start(rec.frames.front().serial, incomplete)) return incomplete;
+  for (std::size_t i = 0; i <= last && i < rec.frames.size(); ++i) {
+    const Frame& f = rec.frames[i];
+    if (i > 0) {
+      const std::uint64_t prev = rec.frames[i - 1].serial;
+      if (f.serial != prev + 1) return "steps " + std::to_string(prev + 1) + " to " + std::to_string(f.serial - 1) + " are missing";
+      if (!replay.apply_log(prev, incomplete) || !replay.step(f, incomplete)) return incomplete;
+    }
+    if (!at_frame(i)) break;
+  }
+  return {};
+}
 
 }  // namespace
 
 ResimulationResult resimulate(const Recording& rec, Simulation sim, const std::function<void(double)>& progress) {
   ResimulationResult out;
-  if (rec.frames.empty()) {
-    out.incomplete = "the recording has no frames";
-    return out;
-  }
-  if (rec.frames.front().serial != 0) {
-    out.incomplete = "the recording does not start at the initial state (its first frame is step " +
-                     std::to_string(rec.frames.front().serial) + ")";
+  Replayer replay(rec, sim);
+  out.incomplete = walk(rec, replay, rec.frames.size(), [&](std::size_t i) {
+    out.divergence = compare(rec, rec.frames[i], sim);
+    if (out.divergence) return false;
+    ++out.frames_checked;
+    if (progress && i % 4096 == 0) progress(static_cast<double>(i) / static_cast<double>(rec.frames.size()));
+    return true;
+  });
+  if (progress && out.identical()) progress(1.0);
+  return out;
+}
+
+MomentAt moment_at(const Recording& rec, Simulation sim, std::size_t frame) {
+  MomentAt out;
+  if (frame >= rec.frames.size()) {
+    out.error = "frame " + std::to_string(frame) + " is beyond the recording's " + std::to_string(rec.frames.size()) + " frames";
     return out;
   }
   Replayer replay(rec, sim);
-  for (std::size_t i = 0; i < rec.frames.size(); ++i) {
-    const Frame& f = rec.frames[i];
-    if (i > 0) {
-      const std::uint64_t prev = rec.frames[i - 1].serial;
-      if (f.serial != prev + 1) {
-        out.incomplete = "steps " + std::to_string(prev + 1) + " to " + std::to_string(f.serial - 1) + " are missing";
-        return out;
-      }
-      if (!replay.apply_log(prev, out.incomplete) || !replay.step(f, out.incomplete)) return out;
-    }
-    out.divergence = compare(rec, f, sim);
-    if (out.divergence) return out;
-    ++out.frames_checked;
-    if (progress && i % 4096 == 0) progress(static_cast<double>(i) / static_cast<double>(rec.frames.size()));
+  bool reached = false;
+  out.error = walk(rec, replay, frame, [&](std::size_t i) { return !(reached = i == frame); });
+  if (!out.error.empty()) return out;
+  if (!reached) {
+    out.error = "frame " + std::to_string(frame) + " could not be reached";
+    return out;
   }
-  if (progress) progress(1.0);
+  rt::Moment m;
+  if (!rt::capture(sim, replay.freezes(), m)) {
+    out.error = "the vehicle has more internal states than a moment holds";
+    return out;
+  }
+  out.moment = m;
   return out;
 }
 

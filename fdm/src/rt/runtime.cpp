@@ -35,6 +35,11 @@ bool acceptable(const Command& c) {
   return true;
 }
 
+// A moment is restored only into the vehicle it was taken from (the same numbers of states).
+bool restorable(const Command& c, const Simulation& sim) {
+  return restore_supported() && misfit(sim, c.moment).empty();
+}
+
 std::int64_t seconds_to_ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
 
 }  // namespace
@@ -98,7 +103,10 @@ void Runtime::run() {
   choose_scheduling();
   state_ = RunState::Running;
   pacer_.start(clock_.now_ns());
-  if (!recorded_start_) record_step();  // the state the recording starts from (serial 0)
+  if (!recorded_start_) {  // the moment and the state the recording starts from (serial 0)
+    record_step();
+    record_moment();
+  }
   recorded_start_ = true;
   publish();
   const std::int64_t max_sleep_ns = seconds_to_ns(config_.max_sleep_s);
@@ -127,6 +135,22 @@ void Runtime::run() {
 void Runtime::apply(Command& c) {
   if (records_) record_command(c);  // before the switch: ChangeVehicle moves the vehicle out
   switch (c.kind) {
+    case Command::Kind::Restore:
+      if (!restorable(c, sim_)) {
+        ++telemetry_.rejected_commands;
+        break;
+      }
+      restore(sim_, c.moment);
+      forget_motion();
+      freezes_ = c.moment.freezes;
+      fault_ = Fault{};
+      if (state_ == RunState::Faulted) state_ = RunState::Running;
+      pacer_.start(clock_.now_ns());
+      record_moment();  // what the flight goes on from, for re-simulation
+      break;
+    case Command::Kind::RecordMoment:
+      record_moment();
+      break;
     case Command::Kind::Pause:
       if (state_ == RunState::Running) state_ = RunState::Paused;
       break;
@@ -138,12 +162,14 @@ void Runtime::apply(Command& c) {
       break;
     case Command::Kind::Reset:
       sim_.reset();
+      forget_motion();
       fault_ = Fault{};
       if (state_ == RunState::Faulted) state_ = RunState::Running;
       pacer_.start(clock_.now_ns());
       break;
     case Command::Kind::Reposition:
       sim_.reposition(c.initial);
+      forget_motion();
       fault_ = Fault{};
       if (state_ == RunState::Faulted) state_ = RunState::Running;
       pacer_.start(clock_.now_ns());
@@ -213,15 +239,19 @@ void Runtime::record(const StreamRecord& r) {
   if (records_ && !records_->push(r)) ++telemetry_.record_overruns;
 }
 
-// Built in its slot of the ring: the state is copied once, not three times.
+// Built in its slot of the ring (write_step): the state is copied once, not three times.
 void Runtime::record_step() {
   if (!records_) return;
+  const bool pushed = records_->push_with([this](StreamRecord& slot) { write_step(slot, serial_, sim_); });
+  if (!pushed) ++telemetry_.record_overruns;
+}
+
+void Runtime::record_moment() {
+  if (!records_) return;
   const bool pushed = records_->push_with([this](StreamRecord& slot) {
-    StepRecord& r = slot.emplace<StepRecord>();
+    MomentRecord& r = slot.emplace<MomentRecord>();
     r.serial = serial_;
-    r.step = sim_.step_count();
-    r.inputs = sim_.controls();
-    to_plain(sim_.state(), r.state);
+    r.complete = capture(sim_, freezes_, r.moment);
   });
   if (!pushed) ++telemetry_.record_overruns;
 }
@@ -230,7 +260,7 @@ void Runtime::record_command(const Command& c) {
   CommandRecord r;
   r.serial = serial_;
   r.kind = c.kind;
-  r.accepted = acceptable(c);
+  r.accepted = c.kind == Command::Kind::Restore ? restorable(c, sim_) : acceptable(c);
   r.value = c.value;
   r.freezes = c.freezes;
   r.initial = to_plain(c.initial);
@@ -288,9 +318,27 @@ void Runtime::check_limits(const InstrumentData& d) {
   if (l.never_exceed_ias_mps)
     edge(d.indicated_airspeed_mps > *l.never_exceed_ias_mps, overspeed_, EventKind::Overspeed,
          d.indicated_airspeed_mps, *l.never_exceed_ias_mps);
-  const Geodetic where = sim_.conditions().position.geodetic();
-  const double above_ground_m = where.height_m - sim_.environment().terrain->at(where).elevation_m;
-  edge(above_ground_m < 0.0, below_ground_, EventKind::GroundImpact, -d.vertical_speed_mps, 0.0);
+  const double descent_mps = -d.vertical_speed_mps;
+  edge(d.height_above_ground_m < 0.0, below_ground_, EventKind::GroundImpact, descent_mps, 0.0);
+  // A part of the airframe in the ground before the body origin is (with the origin already
+  // below, that is the ground impact, reported once).
+  const bool struck = d.structure_clearance_m < 0.0;
+  if (struck && !structure_down_ && !below_ground_) raise(EventKind::StructureStrike, descent_mps, 0.0);
+  structure_down_ = struck;
+  // A touchdown: the sink rate just before the wheels met the ground (or now, if faster).
+  const bool touching = d.wheels_on_ground > 0;
+  if (touching && !touching_) {
+    const double sink_mps = std::max(-last_vertical_speed_, descent_mps);
+    if (sink_mps > config_.crash_sink_rate_mps) raise(EventKind::HardLanding, sink_mps, config_.crash_sink_rate_mps);
+  }
+  touching_ = touching;
+  last_vertical_speed_ = d.vertical_speed_mps;
+}
+
+// No touchdown across a jump: the next publication starts the history afresh.
+void Runtime::forget_motion() {
+  touching_ = true;
+  last_vertical_speed_ = 0.0;
 }
 
 }  // namespace fdm::rt

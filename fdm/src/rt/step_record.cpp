@@ -68,4 +68,13 @@ RigidBodyState from_plain(const PlainState& p) {
   return s;
 }
 
+void write_step(StreamRecord& slot, std::uint64_t serial, const Simulation& sim) {
+  auto* held = std::get_if<StepRecord>(&slot);
+  StepRecord& r = held ? *held : slot.emplace<StepRecord>();
+  r.serial = serial;
+  r.step = sim.step_count();
+  r.inputs = sim.controls();
+  to_plain(sim.state(), r.state);
+}
+
 }  // namespace fdm::rt

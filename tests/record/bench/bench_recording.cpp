@@ -52,6 +52,26 @@ void BM_RecordHandOff(benchmark::State& state) {
   fdm::rt::SpscRing<fdm::rt::StreamRecord> ring(1024);
   std::uint64_t serial = 0;
   for (auto _ : state) {
+    const bool ok = ring.push_with([&](fdm::rt::StreamRecord& slot) { fdm::rt::write_step(slot, ++serial, sim); });
+    benchmark::DoNotOptimize(ok);
+    if ((serial & 511) == 0) {
+      state.PauseTiming();
+      while (ring.pop()) {
+      }
+      state.ResumeTiming();
+    }
+  }
+}
+
+// The hand-off as it was before write_step: a new record constructed in the slot every step (the
+// variant's emplace zeroes the whole record, all 32 component slots, before the copy). Kept as
+// the baseline that BM_RecordHandOff is measured against.
+void BM_RecordHandOffConstructing(benchmark::State& state) {
+  fdm::Simulation sim = c172();
+  sim.step(cruise());
+  fdm::rt::SpscRing<fdm::rt::StreamRecord> ring(1024);
+  std::uint64_t serial = 0;
+  for (auto _ : state) {
     const bool ok = ring.push_with([&](fdm::rt::StreamRecord& slot) {
       auto& r = slot.emplace<fdm::rt::StepRecord>();
       r.serial = ++serial;
@@ -133,6 +153,7 @@ void BM_SeekInOneHour(benchmark::State& state) {
 
 BENCHMARK(BM_C172Step);
 BENCHMARK(BM_RecordHandOff);
+BENCHMARK(BM_RecordHandOffConstructing);
 BENCHMARK(BM_EncodeFrames)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReadOneHour)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_SeekInOneHour)->Unit(benchmark::kMicrosecond);

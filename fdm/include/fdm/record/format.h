@@ -1,5 +1,5 @@
 #pragma once
-// The flightsim recording format, version 1 (docs/recording.md): a header, then append-only
+// The flightsim recording format, version 2 (docs/recording.md): a header, then append-only
 // chunks, each with its own CRC-32 and decodable on its own, so a torn or damaged chunk costs
 // that chunk only. All fields little-endian; doubles as their exact IEEE-754 bits.
 #include <array>
@@ -15,7 +15,10 @@
 namespace fdm::record {
 
 inline constexpr std::array<std::uint8_t, 8> kMagic{'F', 'L', 'T', 'S', 'R', 'E', 'C', 0x1A};
-inline constexpr std::uint16_t kVersion = 1;
+/// Version 2 adds the moment record (type 6: the complete simulation moment a recording starts
+/// from), the Restore and RecordMoment commands and the crash event; version 1 files still read.
+inline constexpr std::uint16_t kVersion = 2;
+inline constexpr std::uint16_t kOldestVersion = 1;
 inline constexpr std::size_t kPreambleBytes = 16;      // magic, version, flags, header length
 inline constexpr std::uint32_t kMaxHeaderBytes = 1u << 20;
 inline constexpr std::uint32_t kChunkTag = 0x4B4E4843;  // "CHNK" in file order
@@ -43,7 +46,7 @@ struct RecordingHeader {
   std::int64_t start_unix_ns = 0;     // wall-clock time the recording started
 };
 
-enum class RecordType : std::uint8_t { Step = 1, Command = 2, Event = 3, Fault = 4, End = 5 };
+enum class RecordType : std::uint8_t { Step = 1, Command = 2, Event = 3, Fault = 4, End = 5, Moment = 6 };
 
 /// Written by a recorder that closed its file normally.
 struct EndRecord {

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "fdm/record/recording.h"
+#include "fdm/record/resimulate.h"
 #include "fdm/rt/seqlock.h"
 #include "fdm/rt/snapshot_source.h"
 #include "fdm/simulation.h"
@@ -63,6 +64,11 @@ class Player final : public rt::SnapshotSource {
   rt::Snapshot snapshot_at(double t) const;
   /// Index of the frame at or before `t`.
   std::size_t frame_at(double t) const;
+
+  /// Taking control: the complete moment of the frame at or before the current time (the
+  /// recording re-run up to it, see moment_at in resimulate.h). Send it to a runtime as
+  /// rt::Command::restore(*result.moment).
+  MomentAt moment() const;
 
   rt::Snapshot snapshot() const override { return channel_.load(); }
   std::uint64_t snapshot_version() const override { return channel_.version(); }

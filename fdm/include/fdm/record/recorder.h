@@ -4,6 +4,8 @@
 // chunk at least every `flush_interval_s` of wall time, so a process killed with SIGKILL loses
 // at most that much. A write error (disk full, unwritable path) stops the recorder with one
 // clear message; the flight goes on (the runtime then counts the records nobody takes).
+// The file starts with the complete moment of the simulation (fdm/rt/moment.h), so a recording
+// started in mid-flight re-simulates bit for bit like one started with the flight.
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -53,6 +55,7 @@ class Recorder {
  private:
   void run();
   bool drain();  // false on a write error
+  bool take(const rt::StreamRecord& r);  // false: before the first moment, not written
   void fail();
 
   rt::Runtime& runtime_;
@@ -65,6 +68,7 @@ class Recorder {
   std::atomic<Status> status_{Status::Idle};
   std::atomic<std::uint64_t> records_{0}, bytes_{0};
   std::uint64_t last_serial_ = 0;  // of the last record written (recorder thread)
+  bool started_ = false;           // the first moment has been written (recorder thread)
   std::string error_;  // written before status_ becomes Failed (release), read after (acquire)
 };
 

@@ -39,7 +39,8 @@ struct Recording {
   std::vector<rt::CommandRecord> commands;
   std::vector<rt::EventRecord> events;
   std::vector<rt::FaultRecord> faults;
-  /// Commands, events and faults together, in the order they happened (re-simulation needs the
+  std::vector<rt::MomentRecord> moments;  // complete moments (version 2): where the recording starts, restores
+  /// Commands, events, faults and moments together, in the order they happened (re-simulation needs the
   /// order of a fault and the commands at the same step).
   std::vector<rt::StreamRecord> log;
   std::optional<EndRecord> end;        // the recorder closed the file normally

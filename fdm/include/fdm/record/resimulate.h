@@ -8,6 +8,7 @@
 #include <string>
 
 #include "fdm/record/recording.h"
+#include "fdm/rt/moment.h"
 #include "fdm/simulation.h"
 
 namespace fdm::record {
@@ -32,5 +33,17 @@ struct ResimulationResult {
 /// `progress` (optional) is called with the fraction done, now and then.
 ResimulationResult resimulate(const Recording& rec, Simulation sim,
                               const std::function<void(double)>& progress = {});
+
+/// The complete moment of a recorded frame, for taking control from a replay: the recording
+/// re-run from its start (or its starting moment) to `frame`, so the moment holds what frames do
+/// not (discrete states, fuel). Send it as rt::Command::restore(moment) to a runtime flying the
+/// recording's vehicle: the recorded inputs then fly the recorded frames after it, bit for bit.
+struct MomentAt {
+  std::optional<rt::Moment> moment;
+  std::string error;  // why there is none (a gap before the frame, a change of vehicle, ...)
+};
+/// `sim`: as for resimulate (session.h: load_simulation). Costs a re-run up to the frame (some
+/// 4 us per step for the C172: 1.5 s for an hour at 100 Hz).
+MomentAt moment_at(const Recording& rec, Simulation sim, std::size_t frame);
 
 }  // namespace fdm::record

@@ -57,6 +57,11 @@ struct RuntimeConfig {
   /// Divergence limits: a state beyond them is a fault, like a non-finite one.
   double max_speed_mps = 1.0e4;
   double max_rate_rps = 1.0e3;
+  /// A touchdown on the landing gear sinking faster than this is a crash (EventKind::HardLanding).
+  /// 3.66 m/s (12 ft/s): the largest limit descent velocity of a normal-category airplane's
+  /// gear, 10 ft/s (14 CFR 23.473(d)), times the 1.2 at which it must still absorb the reserve
+  /// energy without failing (23.727); beyond that the gear is expected to fail.
+  double crash_sink_rate_mps = 3.66;
   /// Stop by itself after this many steps since the last reset (0: run until shut down).
   std::uint64_t end_step = 0;
   /// Longest single sleep, so commands are seen promptly even with long steps or while paused.
@@ -108,6 +113,7 @@ class Runtime final : public SnapshotSource {
   void record(const StreamRecord& r);
   void record_command(const Command& c);
   void record_step();
+  void record_moment();
 
   Simulation sim_;
   RuntimeConfig config_;
@@ -135,6 +141,10 @@ class Runtime final : public SnapshotSource {
   std::uint64_t event_count_ = 0;
   std::array<Event, kRecentEvents> recent_events_{};
   bool over_g_ = false, under_g_ = false, overspeed_ = false, below_ground_ = false;  // edge detection
+  bool structure_down_ = false;
+  bool touching_ = true;             // wheels on the ground at the last publication
+  double last_vertical_speed_ = 0.0;  // at the last publication (the sink rate before a touchdown)
+  void forget_motion();              // after a jump of the state (reset, reposition, restore)
   bool shutdown_ = false;
 };
 

@@ -34,15 +34,19 @@ struct Fault {
   Controls inputs;                   // the inputs of the failed step
 };
 
-/// A crash condition, reported once when a limit of the vehicle is first exceeded (and again
-/// after the state has come back within it). GroundImpact: the vehicle went below the terrain;
-/// a vehicle without landing gear has no gear limits, so any contact is an impact (with gear,
-/// the gear's own limits will decide).
-enum class EventKind : std::uint8_t { OverG, UnderG, Overspeed, GroundImpact };
+/// A limit of the vehicle exceeded, reported once when it is first exceeded (and again after the
+/// state has come back within it). The crash conditions:
+///  - GroundImpact: the body origin went below the terrain (for a vehicle without gear, any
+///    contact);
+///  - HardLanding: the landing gear touched down sinking faster than the gear can absorb
+///    (RuntimeConfig::crash_sink_rate_mps);
+///  - StructureStrike: a structure point (the centre of a mass element: engine, wing, tail, not a
+///    wheel) reached the ground.
+enum class EventKind : std::uint8_t { OverG, UnderG, Overspeed, GroundImpact, HardLanding, StructureStrike };
 struct Event {
   EventKind kind = EventKind::OverG;
   double time_s = 0.0;
-  double value = 0.0;  // load factor [g], indicated airspeed [m/s] or descent speed [m/s]
+  double value = 0.0;  // load factor [g], indicated airspeed [m/s], descent or sink speed [m/s]
   double limit = 0.0;
 };
 inline constexpr std::size_t kRecentEvents = 8;

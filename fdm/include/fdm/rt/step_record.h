@@ -14,39 +14,12 @@
 #include "fdm/controls.h"
 #include "fdm/rigid_body.h"
 #include "fdm/rt/command.h"
+#include "fdm/rt/moment.h"
+#include "fdm/rt/plain_state.h"
 #include "fdm/rt/snapshot.h"
 #include "fdm/simulation.h"
 
 namespace fdm::rt {
-
-/// InitialConditions without Eigen or std::optional.
-struct PlainInitialConditions {
-  double latitude_rad = 0.0, longitude_rad = 0.0, height_m = 0.0;
-  std::array<double, 3> vel_ned_mps{};
-  bool has_airspeed = false;
-  double airspeed_mps = 0.0, alpha_rad = 0.0, beta_rad = 0.0;
-  double roll_rad = 0.0, pitch_rad = 0.0, heading_rad = 0.0;
-  std::array<double, 3> omega_body_rps{};
-  bool in_flight = false;                 // components as in steady flight (engines running)
-  std::uint32_t component_count = 0;      // given component states (a trimmed start), else 0
-  std::array<double, kMaxComponentStates> components{};
-};
-PlainInitialConditions to_plain(const InitialConditions& ic);
-InitialConditions from_plain(const PlainInitialConditions& p);
-
-/// RigidBodyState without Eigen.
-struct PlainState {
-  std::array<double, 3> pos_ecef_m{};
-  std::array<double, 4> att_ecef_wxyz{1.0, 0.0, 0.0, 0.0};
-  std::array<double, 3> vel_body_mps{};
-  std::array<double, 3> omega_body_rps{};
-  std::uint32_t component_count = 0;
-  std::array<double, kMaxComponentStates> components{};
-};
-PlainState to_plain(const RigidBodyState& s);
-/// The same into `out`, writing only the components the state has (no copy of the whole array).
-void to_plain(const RigidBodyState& s, PlainState& out);
-RigidBodyState from_plain(const PlainState& p);
 
 /// The state after a step (or, with serial 0 and step 0, the state the thread started from).
 struct StepRecord {
@@ -78,6 +51,21 @@ struct FaultRecord {
   Fault fault;
 };
 
-using StreamRecord = std::variant<StepRecord, CommandRecord, EventRecord, FaultRecord>;
+/// The complete moment after step `serial` (fdm/rt/moment.h): where the recorded stream starts
+/// (the thread's start, or Command::record_moment from a recorder that joins a flight), and what
+/// a Restore command put the simulation at.
+struct MomentRecord {
+  std::uint64_t serial = 0;
+  bool complete = true;  // false: the vehicle has more internal states than a Moment holds
+  Moment moment;
+};
+
+using StreamRecord = std::variant<StepRecord, CommandRecord, EventRecord, FaultRecord, MomentRecord>;
+
+/// The FDM thread's hand-off of a step: the StepRecord of `sim` after step `serial`, written into
+/// `slot` (a slot of the record ring). A slot that holds a step already (nearly all of them once
+/// the ring has gone round) is overwritten in place, without constructing a new record (which
+/// would zero all 32 component slots); only the components the vehicle has are copied.
+void write_step(StreamRecord& slot, std::uint64_t serial, const Simulation& sim);
 
 }  // namespace fdm::rt
