@@ -4,13 +4,13 @@
 #  window_tests: the main window itself. A QOpenGLWidget needs Qt's xcb platform (it crashes on
 #    offscreen: platform notes section 4), so ctest runs the program, also for test discovery,
 #    through xvfb.sh (xvfb-run at 1280x720x24); without xcb the tests skip.
-add_executable(window_core_tests test_window_core.cpp)
+add_executable(window_core_tests test_window_core.cpp test_vehicle_kind.cpp test_units.cpp)
 target_link_libraries(window_core_tests PRIVATE flightsim_window_core test_support GTest::gtest_main flightsim_options)
 gtest_discover_tests(window_core_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "window")
 
 find_package(Qt6 REQUIRED COMPONENTS Test)
 find_package(SDL2 REQUIRED)
-add_executable(window_tests test_window.cpp test_window_replay.cpp window_fixture.cpp)
+add_executable(window_tests test_window.cpp test_window_replay.cpp test_window_settings.cpp window_fixture.cpp)
 target_include_directories(window_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/input)  # virtual_device.h
 target_link_libraries(window_tests PRIVATE flightsim_window Qt6::Test SDL2::SDL2 GTest::gtest flightsim_options)
 set_target_properties(window_tests PROPERTIES CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh)

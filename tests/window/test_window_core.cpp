@@ -9,7 +9,9 @@
 #include "fdm/heightfield_terrain.h"
 #include "fdm/scenario.h"
 #include "flightsim/window/control_handover.h"
+#include "fdm/vehicle_reader.h"
 #include "flightsim/window/flight_setup.h"
+#include "flightsim/window/loading_check.h"
 #include "flightsim/window/status_text.h"
 #include "flightsim/window/window_options.h"
 
@@ -97,6 +99,46 @@ TEST_F(FlightSetupTest, LoadingAndStepGoIntoTheFile) {
   const fdm::Scenario sc = read(s);
   ASSERT_TRUE(sc.total_mass_kg);
   EXPECT_DOUBLE_EQ(*sc.total_mass_kg, 950.0);
+}
+
+TEST_F(FlightSetupTest, SeatsBaggageAndFuelGoIntoTheFileAndLoadTheVehicle) {
+  FlightSetup s;
+  s.loading.station_mass_kg = {{"pilot", 85.0}, {"copilot", 70.0}, {"baggage", 20.0}};
+  s.loading.fuel_mass_kg = {{"left", 60.0}, {"right", 55.0}};
+  const fdm::Scenario sc = read(s);
+  EXPECT_EQ(sc.loading.station_mass_kg, s.loading.station_mass_kg);
+  EXPECT_EQ(sc.loading.fuel_mass_kg, s.loading.fuel_mass_kg);
+  // The vehicle the FDM flies carries it: the C172's default loading plus what changed.
+  const auto base = fdm::load_vehicle(vehicle_file(kData, "c172"));
+  const auto loaded = fdm::load_scenario_vehicle(sc);
+  const double pilot0 = base->stations().front().mass_kg;  // 180 lb
+  const double fuel0 = base->fuel_tanks()[0].initial_kg + base->fuel_tanks()[1].initial_kg;
+  EXPECT_NEAR(loaded->mass().mass_kg - base->mass().mass_kg, (85.0 - pilot0) + 70.0 + 20.0 + (115.0 - fuel0), 1e-9);
+}
+
+TEST(LoadingCheck, GivesMassAndCentreOrTheLibrarysMessage) {
+  const auto c172 = fdm::load_vehicle(vehicle_file(kData, "c172"));
+  const LoadingCheck ok = check_loading(*c172, default_loading(*c172));
+  ASSERT_TRUE(ok.ok()) << ok.error;
+  EXPECT_NEAR(ok.mass_kg, c172->mass().mass_kg, 1e-9);  // the default loading is the file's
+  EXPECT_NEAR(ok.cg_x_m, c172->mass().cm_body_m().x(), 1e-12);
+  ASSERT_TRUE(ok.cg_limits_x_m);  // the C172 file has the handbook's envelope
+  EXPECT_LE(ok.cg_x_m, ok.cg_limits_x_m->first);
+  EXPECT_GE(ok.cg_x_m, ok.cg_limits_x_m->second);
+
+  fdm::Loading heavy_baggage = default_loading(*c172);
+  for (auto& [name, kg] : heavy_baggage.station_mass_kg)
+    if (name == "baggage") kg = 100.0;  // the placard says 120 lb (54 kg)
+  const LoadingCheck bad = check_loading(*c172, heavy_baggage);
+  EXPECT_FALSE(bad.ok());
+  std::string expected;
+  try {
+    (void)c172->with_loading(heavy_baggage);
+  } catch (const std::exception& e) {
+    expected = e.what();
+  }
+  EXPECT_FALSE(expected.empty());
+  EXPECT_EQ(bad.error, expected);  // the library's own words
 }
 
 TEST_F(FlightSetupTest, WrittenFilesAreNamedByTheirContents) {

@@ -1,5 +1,6 @@
 // Replay in the window: a flight recorded by the window, opened again, played, sought and
 // stepped through the replay bar, with the view fed by the player.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -62,6 +63,55 @@ TEST_F(WindowTest, ARecordedFlightReplaysSeeksAndStepsInTheWindow) {
   w.action("action_back_to_flight")->trigger();
   ASSERT_NE(w.session(), nullptr);
   EXPECT_EQ(w.player(), nullptr);
+}
+
+double distance_m(const fdm::rt::Snapshot& a, const fdm::rt::Snapshot& b) {
+  return std::hypot(a.pos_ecef_m[0] - b.pos_ecef_m[0], a.pos_ecef_m[1] - b.pos_ecef_m[1],
+                    a.pos_ecef_m[2] - b.pos_ecef_m[2]);
+}
+
+double speed_mps(const fdm::rt::Snapshot& s) { return std::hypot(s.sample.vn_mps, s.sample.ve_mps, s.sample.vd_mps); }
+
+TEST_F(WindowTest, TakingControlFromAReplayFliesOnFromTheReplayedMoment) {
+  window::MainWindow& w = open();
+  ASSERT_TRUE(w.fly(window::final_approach("c172", "27")));
+  ASSERT_TRUE(wait_until([&] { return w.session()->runtime().snapshot().time_s > 4.0; }, 12000));
+  const std::filesystem::path file = w.session()->recording_file();
+  w.action("action_record")->trigger();  // stop: the file is closed
+  ASSERT_TRUE(w.open_replay(file));
+
+  // Pause at 2.5 s of the recording, the moment to take over from.
+  fdm::record::Player& player = *w.player();
+  player.pause();
+  player.seek(2.5);
+  player.advance(0.0);
+  const fdm::rt::Snapshot replayed = player.snapshot_at(player.time_s());
+  ASSERT_GT(replayed.time_s, 2.0);
+  ASSERT_GT(speed_mps(replayed), 35.0);  // on final at 90 KCAS
+
+  // The replay bar's button (as the menu and Ctrl+T do): the flight goes on from there, live.
+  w.replay_bar()->findChild<QPushButton*>("replay_take_control")->click();
+  ASSERT_TRUE(wait_until([&] { return w.session() != nullptr; }, 5000));
+  EXPECT_EQ(w.player(), nullptr);
+  auto live = [&] { return w.session()->runtime().snapshot(); };
+  ASSERT_TRUE(wait_until([&] { return live().step > 0 && live().time_s >= replayed.time_s - 1e-9; }, 5000));
+  const fdm::rt::Snapshot first = live();
+  // Continuous in time, place and speed: the live flight's time is the replayed moment's (not the
+  // scenario's start, 0), and at its first snapshot the aircraft is where the replay left it plus
+  // what it flew since (the moment is the frame at or before the replay's time: at most one
+  // 2 ms frame earlier; 2 m covers the snapshot's lag of a few 10 ms wake-ups at 46 m/s).
+  EXPECT_LT(first.time_s - replayed.time_s, 0.5);
+  EXPECT_LT(distance_m(first, replayed), speed_mps(replayed) * (first.time_s - replayed.time_s + 0.002) + 2.0);
+  EXPECT_NEAR(speed_mps(first), speed_mps(replayed), 1.0);  // held controls change it by far less in 0.5 s
+  EXPECT_NEAR(first.sample.heading_deg, replayed.sample.heading_deg, 2.0);
+
+  // It flies on: two more seconds, some 90 m further on, no fault.
+  ASSERT_TRUE(wait_until([&] { return live().time_s > first.time_s + 2.0; }, 8000));
+  const fdm::rt::Snapshot later = live();
+  EXPECT_EQ(later.run_state, fdm::rt::RunState::Running);
+  EXPECT_FALSE(later.fault.active);
+  EXPECT_GT(distance_m(later, first), 70.0);
+  EXPECT_GT(later.sample.altitude_m, replayed.sample.altitude_m - 50.0);  // still on final, not falling
 }
 
 TEST_F(WindowTest, AFileThatIsNotARecordingIsAMessageAndTheFlightGoesOn) {

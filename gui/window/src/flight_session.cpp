@@ -7,6 +7,7 @@
 #include "fdm/geodesy.h"
 #include "fdm/record/session.h"
 #include "fdm/record/sink.h"
+#include "flightsim/window/vehicle_kind.h"
 
 namespace flightsim::window {
 namespace {
@@ -37,16 +38,11 @@ std::string file_safe(const std::string& name) {
   return out;
 }
 
-bool is_rotorcraft(const fdm::Vehicle& v) {
-  const std::string& n = v.name();
-  return n.find("R44") != std::string::npos || n.find("Robinson") != std::string::npos;
-}
-
 // A helicopter's twist grip starts open: its keys move the collective, not the grip, and with the
 // grip open the engine runs the rotor up and the governor holds it at 102 % (fdm/rotor_drive.h),
 // as an R44 pilot flies it. A throttle axis on a joystick takes the grip over when it moves.
-fdm::Controls start_controls(const fdm::Vehicle& v, fdm::Controls c) {
-  if (is_rotorcraft(v)) c.throttle = 1.0;
+fdm::Controls start_controls(bool rotorcraft, fdm::Controls c) {
+  if (rotorcraft) c.throttle = 1.0;
   return c;
 }
 
@@ -66,19 +62,24 @@ fdm::InitialConditions initial_from(const fdm::rt::Snapshot& s) {
 
 FlightSession::FlightSession(const std::filesystem::path& scenario_file, SessionOptions options)
     : scenario_file_(scenario_file), scenario_(fdm::load_scenario(scenario_file)),
-      vehicle_(fdm::load_scenario_vehicle(scenario_)), options_(std::move(options)) {
+      vehicle_(fdm::load_scenario_vehicle(scenario_)),
+      rotorcraft_(window::is_rotorcraft(*vehicle_, scenario_.environment())), options_(std::move(options)) {
   auto log = [this](std::string_view line) {
     std::lock_guard lock(log_mutex_);
     scheduling_ = line;
   };
   runtime_ = std::make_unique<fdm::rt::Runtime>(
       fdm::Simulation(vehicle_, scenario_.environment(), scenario_.initial, scenario_.step_s), runtime_config(log));
-  scenario_.controls = start_controls(*vehicle_, scenario_.controls);
-  handover_.start(scenario_.controls);
-  runtime_->set_inputs(scenario_.controls);  // before any thread: the first steps fly the start's
+  scenario_.controls = start_controls(rotorcraft_, scenario_.controls);
+  // From a replayed moment: its controls are where the pilot takes over (a reset still goes back
+  // to the scenario's start).
+  const fdm::Controls start = options_.from ? options_.from->controls : scenario_.controls;
+  handover_.start(start);
+  runtime_->set_inputs(start);  // before any thread: the first steps fly the start's
+  if (options_.from) runtime_->send(fdm::rt::Command::restore(*options_.from));  // applied before the first step
   if (!options_.recordings_dir.empty()) start_recording();
   runtime_->start();
-  if (options_.input) start_input(options_);
+  if (options_.input) start_input(options_, start);
 }
 
 FlightSession::~FlightSession() {
@@ -87,13 +88,14 @@ FlightSession::~FlightSession() {
   if (recorder_) recorder_->stop();  // after the runtime: it gets every step
 }
 
-void FlightSession::start_input(const SessionOptions& o) {
+void FlightSession::start_input(const SessionOptions& o, const fdm::Controls& start) {
   input::InputConfig c;
   c.mapping_file = o.mapping_file;
-  c.levers = is_rotorcraft(*vehicle_) ? input::LeverKeys::Collective : input::LeverKeys::Throttle;
+  c.levers = rotorcraft_ ? input::LeverKeys::Collective : input::LeverKeys::Throttle;
   c.publish = [this](const fdm::Controls& pilot) { publish(pilot); };
   try {
     input_ = std::make_unique<input::InputThread>(std::move(c));
+    input_->set_values(start);  // the keys carry on from the start's settings
     input_->start();
   } catch (const std::exception& e) {
     input_.reset();
@@ -138,13 +140,18 @@ void FlightSession::toggle_pause() {
   runtime_->send(paused ? fdm::rt::Command::resume() : fdm::rt::Command::pause());
 }
 
+void FlightSession::restart_controls(const fdm::Controls& start) {
+  if (input_) input_->set_values(start);
+  handover_.start(start);
+}
+
 void FlightSession::reset() {
-  handover_.start(scenario_.controls);
+  restart_controls(scenario_.controls);
   runtime_->send(fdm::rt::Command::reset());
 }
 
 void FlightSession::reposition(const fdm::InitialConditions& ic, const fdm::Controls& controls) {
-  handover_.start(start_controls(*vehicle_, controls));
+  restart_controls(start_controls(rotorcraft_, controls));
   runtime_->send(fdm::rt::Command::reposition(ic));
 }
 

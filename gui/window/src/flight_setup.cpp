@@ -46,6 +46,22 @@ std::string start_xml(const FlightSetup& s, const fdm::HeightfieldTerrain& airfi
   return x.str();
 }
 
+// The <loading> element: stations and fuel by name (the scenario reader checks them against the
+// aircraft's limits), then the total mass; nothing when the file's own loading is kept.
+std::string loading_xml(const FlightSetup& s) {
+  const fdm::Loading& l = s.loading;
+  if (l.station_mass_kg.empty() && l.fuel_mass_kg.empty() && !s.total_mass_kg) return {};
+  std::ostringstream x;
+  x << "  <loading>\n";
+  for (const auto& [name, kg] : l.station_mass_kg)
+    x << "    <station name=\"" << name << "\" unit=\"kg\">" << number(kg) << "</station>\n";
+  for (const auto& [tank, kg] : l.fuel_mass_kg)
+    x << "    <fuel tank=\"" << tank << "\" unit=\"kg\">" << number(kg) << "</fuel>\n";
+  if (s.total_mass_kg) x << "    <total_mass unit=\"kg\">" << number(*s.total_mass_kg) << "</total_mass>\n";
+  x << "  </loading>\n";
+  return x.str();
+}
+
 }  // namespace
 
 FlightSetup final_approach(std::string aircraft, std::string runway) {
@@ -68,8 +84,7 @@ std::string scenario_xml(const FlightSetup& s, const std::filesystem::path& vehi
     << "  <earth model=\"wgs84_rotating\"/>\n"
     << "  <environment>\n    <terrain model=\"default_airfield\"/>\n  </environment>\n"
     << start_xml(s, airfield);
-  if (s.total_mass_kg)
-    x << "  <loading><total_mass unit=\"kg\">" << number(*s.total_mass_kg) << "</total_mass></loading>\n";
+  x << loading_xml(s);
   x << "  <run>\n    <duration unit=\"s\">86400</duration>\n"
     << "    <step unit=\"s\">" << number(s.step_s) << "</step>\n"
     << "    <output_interval unit=\"s\">" << number(s.step_s * 50) << "</output_interval>\n"

@@ -54,6 +54,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
   fault_box_->setIcon(QMessageBox::Warning);
   fault_box_->setWindowModality(Qt::NonModal);
   time_label_ = status_label(statusBar(), "status_time", false);
+  air_label_ = status_label(statusBar(), "status_air", false);
   fdm_label_ = status_label(statusBar(), "status_fdm");
   fps_label_ = status_label(statusBar(), "status_fps");
   record_label_ = status_label(statusBar(), "status_record");
@@ -118,10 +119,12 @@ bool MainWindow::fly(const FlightSetup& setup) {
   }
 }
 
-bool MainWindow::fly_scenario(const std::filesystem::path& file, const FlightSetup& setup) {
+bool MainWindow::fly_scenario(const std::filesystem::path& file, const FlightSetup& setup,
+                              const std::optional<fdm::rt::Moment>& from) {
   std::unique_ptr<FlightSession> next;
   try {
     SessionOptions so;
+    so.from = from;
     so.recordings_dir = app_dir("recordings");
     so.mapping_file = QSettings().value("input/mapping_file", QString::fromStdString(input::default_mapping_path().string()))
                           .toString().toStdString();
@@ -138,10 +141,10 @@ bool MainWindow::fly_scenario(const std::filesystem::path& file, const FlightSet
   session_ = std::move(next);
   setup_ = setup;
   view_->set_time_of_day(setup.day_of_year, setup.local_time_h);
-  panels_->set_aircraft(session_->scenario().vehicle_file.parent_path());
+  show_aircraft(session_->scenario().vehicle_file.parent_path());
   panels_->clear_plots();
-  autostart_ = true;
-  autostart_until_s_ = 10.0;
+  autostart_ = true;  // ends at once when the engine already runs (a moment taken in flight)
+  autostart_until_s_ = (from ? static_cast<double>(from->step) * session_->scenario().step_s : 0.0) + 10.0;
   last_fault_step_ = ~0ull;
   last_events_ = 0;
   fault_box_->hide();
@@ -173,12 +176,43 @@ bool MainWindow::open_replay(const std::filesystem::path& file) {
   replay_dock_->setWidget(replay_bar_);
   addDockWidget(Qt::BottomDockWidgetArea, replay_dock_);
   connect(replay_bar_, &ReplayBar::moved, this, [this] { panels_->clear_plots(); });
-  panels_->set_aircraft(std::filesystem::path(recording_->header.vehicle_file).parent_path());
+  connect(replay_bar_, &ReplayBar::take_control, this, [this] { take_control(); }, Qt::QueuedConnection);
+  show_aircraft(std::filesystem::path(recording_->header.vehicle_file).parent_path());
   panels_->clear_plots();
   fault_box_->hide();
   player_->play();
   player_->advance(0.0);
   setWindowTitle(QString::fromStdString("flightsim - replay of " + file.filename().string()));
+  return true;
+}
+
+// The aircraft's panel and its model in the view (a bad visual.xml: the status bar says so and
+// the view keeps its model).
+void MainWindow::show_aircraft(const std::filesystem::path& aircraft_dir) {
+  panels_->set_aircraft(aircraft_dir);
+  try {
+    view_->scene().set_aircraft(aircraft_dir);
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(QString::fromUtf8(e.what()), 10000);
+  }
+}
+
+bool MainWindow::take_control() {
+  if (!player_) return false;
+  player_->pause();
+  const fdm::record::MomentAt m = player_->moment();
+  const std::filesystem::path scenario = recording_->header.scenario_file;
+  if (!m.moment) {
+    tell("Take control", QString::fromStdString("No flight can go on from this moment: " + m.error));
+    return false;
+  }
+  if (scenario.empty()) {
+    tell("Take control", "The recording names no scenario file to fly on with.");
+    return false;
+  }
+  const double t = player_->time_s();
+  if (!fly_scenario(scenario, setup_, m.moment)) return false;  // it said why; the replay goes on
+  statusBar()->showMessage(QString::fromStdString("Flying on from the replay at " + sim_time_text(t)), 8000);
   return true;
 }
 
@@ -225,6 +259,7 @@ void MainWindow::update_status(const fdm::rt::Snapshot& s) {
   fdm_rate_ = s.step >= status_step_ ? (s.step - status_step_) / dt : 0.0;
   status_step_ = s.step;
   time_label_->setText(QString::fromStdString((player_ ? "replay " : "t ") + sim_time_text(s.time_s)));
+  air_label_->setText(QString::fromStdString(air_data_text(s, units_)));
   fps_label_->setText(QString("%1 fps").arg(fps_, 0, 'f', 0));
   if (session_) {
     fdm_label_->setText(QString::fromStdString(fdm_status_text(s, fdm_rate_)));
@@ -380,6 +415,7 @@ bool MainWindow::restore_settings() {
   setup_.runway = s.value("flight/runway", "27").toString().toStdString();
   if (const auto v = scene::view_from_name(s.value("view/view", "chase").toString().toStdString())) view_->set_view(*v);
   view_->set_hud(s.value("view/hud", false).toBool());
+  set_units(units_from_name(s.value("view/units", "aviation").toString().toStdString()).value_or(Units::Aviation));
   return layout;
 }
 
@@ -391,6 +427,14 @@ void MainWindow::save_settings() {
   s.setValue("flight/runway", QString::fromStdString(setup_.runway));
   s.setValue("view/view", scene::view_name(view_->view()));
   s.setValue("view/hud", view_->hud());
+  s.setValue("view/units", QString::fromUtf8(units_name(units_).data(), qsizetype(units_name(units_).size())));
+}
+
+void MainWindow::set_units(Units u) {
+  units_ = u;
+  view_->set_units(u);
+  if (QAction* a = action(u == Units::Metric ? "action_units_metric" : "action_units_aviation")) a->setChecked(true);
+  if (const fdm::rt::SnapshotSource* src = source()) air_label_->setText(QString::fromStdString(air_data_text(src->snapshot(), u)));
 }
 
 void MainWindow::finish_benchmark() {

@@ -7,6 +7,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QStatusBar>
+#include <tuple>
 
 #include "flightsim/paths.h"
 #include "flightsim/window/main_window.h"
@@ -37,6 +38,7 @@ constexpr const char* kKeys =
     "<tr><td><b>P</b>, <b>Shift+Esc</b>, <b>Ctrl+R</b></td><td>pause, reset, record</td></tr>"
     "<tr><td><b>Ctrl+1..4</b>, <b>Ctrl+H</b></td><td>cockpit, chase, orbit, tower view; HUD</td></tr>"
     "<tr><td><b>Ctrl+N</b>, <b>Ctrl+O</b></td><td>new flight, open a recording</td></tr>"
+    "<tr><td><b>Ctrl+T</b></td><td>take control: fly on from the replayed moment</td></tr>"
     "<tr><td>mouse drag, wheel</td><td>look around (cockpit), move the camera (orbit); zoom</td></tr>"
     "</table>";
 
@@ -128,6 +130,21 @@ void MainWindow::build_view_menu() {
   }
   add_action(m, "action_full_screen", "&Full screen", QKeySequence(Qt::Key_F11),
              [this] { isFullScreen() ? showNormal() : showFullScreen(); });
+  build_units_menu(m);
+}
+
+void MainWindow::build_units_menu(QMenu* view) {
+  QMenu* m = view->addMenu("&Units");
+  auto* group = new QActionGroup(this);
+  const std::tuple<Units, const char*, const char*> choices[] = {
+      {Units::Aviation, "action_units_aviation", "&Knots, feet, feet per minute"},
+      {Units::Metric, "action_units_metric", "&Metric: km/h, metres, metres per second"}};
+  for (const auto& [u, name, text] : choices) {
+    QAction* a = add_action(m, name, text, {}, [this, u] { set_units(u); });
+    a->setCheckable(true);
+    a->setChecked(units_ == u);
+    group->addAction(a);
+  }
 }
 
 void MainWindow::build_other_menus() {
@@ -137,6 +154,8 @@ void MainWindow::build_other_menus() {
   add_action(r, "action_record", "&Record / stop", QKeySequence(Qt::CTRL | Qt::Key_R), [this] { toggle_recording(); });
   add_action(r, "action_open_recording", "&Open a recording for replay...", QKeySequence::Open,
              [this] { open_replay_dialog(); });
+  add_action(r, "action_take_control", "&Take control (fly on from the replay)", QKeySequence(Qt::CTRL | Qt::Key_T),
+             [this] { take_control(); });
   add_action(r, "action_back_to_flight", "&Back to flying", {}, [this] { fly(setup_); });
   QMenu* h = menuBar()->addMenu("&Help");
   add_action(h, "action_keys", "&Keys", QKeySequence(Qt::Key_F1), [this] {
@@ -159,7 +178,7 @@ void MainWindow::build_other_menus() {
 }
 
 void MainWindow::new_flight_dialog() {
-  auto* d = new NewFlightDialog(setup_, flyable_aircraft(data_dir_), this);
+  auto* d = new NewFlightDialog(setup_, flyable_aircraft(data_dir_), data_dir_, this);
   d->setAttribute(Qt::WA_DeleteOnClose);
   connect(d, &QDialog::accepted, this, [this, d] { fly(d->setup()); });
   d->open();

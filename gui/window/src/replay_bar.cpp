@@ -41,18 +41,21 @@ ReplayBar::ReplayBar(fdm::record::Player& player, QWidget* parent) : QWidget(par
   slider_->setFocusPolicy(Qt::NoFocus);
   time_ = new QLabel(this);
   marks_ = new QLabel(QString("%1 marks").arg(player.marks().size()), this);
+  auto* take = button("Take control", "Fly on from this moment (Ctrl+T)", "replay_take_control", this);
   for (QWidget* w : {static_cast<QWidget*>(previous), static_cast<QWidget*>(back), static_cast<QWidget*>(play_),
                      static_cast<QWidget*>(forward), static_cast<QWidget*>(next), static_cast<QWidget*>(speed_)})
     row->addWidget(w);
   row->addWidget(slider_, 1);
   row->addWidget(time_);
   row->addWidget(marks_);
+  row->addWidget(take);
 
   connect(play_, &QPushButton::clicked, this, [this] { player_.playing() ? player_.pause() : player_.play(); refresh(); });
   connect(back, &QPushButton::clicked, this, [this] { act([](fdm::record::Player& p) { p.step_frames(-1); }); });
   connect(forward, &QPushButton::clicked, this, [this] { act([](fdm::record::Player& p) { p.step_frames(1); }); });
   connect(previous, &QPushButton::clicked, this, [this] { act([](fdm::record::Player& p) { p.jump_to_previous_mark(); }); });
   connect(next, &QPushButton::clicked, this, [this] { act([](fdm::record::Player& p) { p.jump_to_next_mark(); }); });
+  connect(take, &QPushButton::clicked, this, [this] { emit take_control(); });
   connect(speed_, &QComboBox::currentIndexChanged, this, [this](int i) { player_.set_speed(speed_->itemData(i).toDouble()); });
   connect(slider_, &QSlider::sliderMoved, this, [this](int v) {
     player_.seek(player_.duration_s() * v / kSliderSteps);

@@ -13,12 +13,6 @@
 namespace flightsim::window {
 namespace {
 
-constexpr double kKnot = 0.514444, kFoot = 0.3048;
-
-}  // namespace
-
-namespace {
-
 // The scene with the installed (or build tree's) shaders, not the source tree's.
 scene::SceneOptions scene_options() {
   scene::SceneOptions o;
@@ -64,6 +58,11 @@ void SceneView::set_view(scene::View v) {
 
 void SceneView::set_hud(bool on) {
   hud_ = on;
+  update();
+}
+
+void SceneView::set_units(Units u) {
+  units_ = u;
   update();
 }
 
@@ -116,14 +115,15 @@ void SceneView::draw_hud() {
   f.setBold(true);
   p.setFont(f);
   const int w = width(), h = height();
-  p.drawText(QRect(w / 2 - 260, h / 2 - 20, 120, 40), Qt::AlignRight | Qt::AlignVCenter,
-             QString("%1 KIAS").arg(in.indicated_airspeed_mps / kKnot, 0, 'f', 0));
-  p.drawText(QRect(w / 2 + 140, h / 2 - 20, 140, 40), Qt::AlignLeft | Qt::AlignVCenter,
-             QString("%1 ft").arg(in.pressure_altitude_m / kFoot, 0, 'f', 0));
+  auto text = [](Shown v, int digits = 0) { return QString("%1 %2").arg(v.value, 0, 'f', digits).arg(v.unit); };
+  p.drawText(QRect(w / 2 - 300, h / 2 - 20, 160, 40), Qt::AlignRight | Qt::AlignVCenter,
+             text(speed(in.indicated_airspeed_mps, units_)));
+  p.drawText(QRect(w / 2 + 140, h / 2 - 20, 160, 40), Qt::AlignLeft | Qt::AlignVCenter,
+             text(altitude(in.pressure_altitude_m, units_)));
   p.drawText(QRect(w / 2 - 60, 10, 120, 40), Qt::AlignCenter,
              QString("%1°").arg(std::fmod(snapshot_.sample.heading_deg + 360.0, 360.0), 3, 'f', 0, '0'));
-  p.drawText(QRect(w / 2 + 140, h / 2 + 20, 160, 40), Qt::AlignLeft | Qt::AlignVCenter,
-             QString("%1 fpm").arg(in.vertical_speed_mps / kFoot * 60.0, 0, 'f', 0));
+  p.drawText(QRect(w / 2 + 140, h / 2 + 20, 200, 40), Qt::AlignLeft | Qt::AlignVCenter,
+             text(vertical_speed(in.vertical_speed_mps, units_), units_ == Units::Metric ? 1 : 0));
   // The horizon: pitch moves it (at the camera's vertical field of view), roll turns it.
   const double px_per_deg = h / 50.0;
   p.translate(w / 2.0, h / 2.0);

@@ -66,10 +66,15 @@ std::string event_text(const fdm::rt::Event& e) {
                     e.limit / kKnotMps);
     case fdm::rt::EventKind::GroundImpact:
       return format("Crash at t = %.1f s: the aircraft hit the ground descending at %.1f m/s.", e.time_s, e.value);
+    default:  // the crash kinds the FDM adds (a gear limit): named by their value and limit
+      return format("Crash at t = %.1f s: %.3g beyond the limit of %.3g.", e.time_s, e.value, e.limit);
   }
-  return "?";
 }
 
-bool is_crash(const fdm::rt::Event& e) { return e.kind == fdm::rt::EventKind::GroundImpact; }
+// Everything but the limit warnings ends the flight.
+bool is_crash(const fdm::rt::Event& e) {
+  using K = fdm::rt::EventKind;
+  return e.kind != K::OverG && e.kind != K::UnderG && e.kind != K::Overspeed;
+}
 
 }  // namespace flightsim::window

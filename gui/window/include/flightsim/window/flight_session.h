@@ -7,9 +7,11 @@
 #include <filesystem>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include "fdm/record/recorder.h"
+#include "fdm/rt/moment.h"
 #include "fdm/rt/runtime.h"
 #include "fdm/scenario.h"
 #include "flightsim/input/input_thread.h"
@@ -21,6 +23,9 @@ struct SessionOptions {
   std::filesystem::path recordings_dir;   // empty: the flight is not recorded
   std::filesystem::path mapping_file = input::default_mapping_path();
   bool input = true;                      // false: no input thread (the start's controls hold)
+  /// Taking control from a replay: the flight starts at this moment of the scenario's flight
+  /// (rt::Command::restore, before the first step) with its controls, instead of at the start.
+  std::optional<fdm::rt::Moment> from;
 };
 
 class FlightSession {
@@ -35,6 +40,8 @@ class FlightSession {
   const fdm::Scenario& scenario() const { return scenario_; }
   const std::filesystem::path& scenario_file() const { return scenario_file_; }
   const fdm::Vehicle& vehicle() const { return *vehicle_; }
+  /// A helicopter (the vehicle has a rotor: vehicle_kind.h).
+  bool rotorcraft() const { return rotorcraft_; }
   input::InputThread* input() { return input_.get(); }
   /// Why there is no input thread (SDL could not start), or empty.
   const std::string& input_error() const { return input_error_; }
@@ -67,11 +74,14 @@ class FlightSession {
 
  private:
   void publish(const fdm::Controls& pilot);
-  void start_input(const SessionOptions& o);
+  /// The keys start from these, and the devices hand over from them (ControlHandover).
+  void restart_controls(const fdm::Controls& start);
+  void start_input(const SessionOptions& o, const fdm::Controls& start);
 
   std::filesystem::path scenario_file_;
   fdm::Scenario scenario_;
   std::shared_ptr<const fdm::Vehicle> vehicle_;
+  bool rotorcraft_;
   SessionOptions options_;
   ControlHandover handover_;
   std::atomic<bool> starter_{false};

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "fdm/heightfield_terrain.h"
+#include "fdm/loading.h"
 
 namespace flightsim::window {
 
@@ -21,7 +22,8 @@ struct FlightSetup {
   double distance_m = 10.0;         // Runway: past the threshold; Air: out on final, before it
   double height_m = 300.0;          // Air: above the field
   double airspeed_cas_mps = 45.0;   // Air: calibrated airspeed, in level flight
-  std::optional<double> total_mass_kg;  // the vehicle file's loading without it
+  fdm::Loading loading;             // seats, baggage and fuel by name; what it leaves out keeps the file's
+  std::optional<double> total_mass_kg;  // then brought to this total (a test weight at the CG)
   int day_of_year = 172;            // the scene's sun
   double local_time_h = 12.0;
   double step_s = 0.002;            // the FDM's fixed step (500 Hz)

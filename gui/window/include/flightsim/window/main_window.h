@@ -13,6 +13,7 @@
 #include "fdm/record/player.h"
 #include "flightsim/window/flight_session.h"
 #include "flightsim/window/flight_setup.h"
+#include "flightsim/window/units.h"
 #include "flightsim/window/window_options.h"
 
 class QAction;
@@ -37,9 +38,15 @@ class MainWindow : public QMainWindow {
   /// A new flight from a setup (written as a scenario file) or from a scenario file. False, with
   /// the error shown, when it cannot start (the current flight then goes on).
   bool fly(const FlightSetup& setup);
-  bool fly_scenario(const std::filesystem::path& scenario_file, const FlightSetup& setup);
+  /// `from`: a replayed moment of that scenario's flight to fly on from (take_control()).
+  bool fly_scenario(const std::filesystem::path& scenario_file, const FlightSetup& setup,
+                    const std::optional<fdm::rt::Moment>& from = std::nullopt);
   /// Replays a recording instead of flying; false, with the error shown, if it cannot be read.
   bool open_replay(const std::filesystem::path& recording);
+  /// In a replay: flies on live from the replayed moment (the frame at or before the replay's
+  /// time), with the recording's scenario and vehicle. False, with the reason shown, if the
+  /// moment or the scenario file cannot be had (the replay then goes on).
+  bool take_control();
 
   // What tests and the benchmark look at.
   SceneView* scene_view() const { return view_; }
@@ -52,6 +59,9 @@ class MainWindow : public QMainWindow {
   QAction* action(const char* name) const;
   /// Frames drawn per second of wall time, over the last status update (4 a second).
   double frame_rate() const { return fps_; }
+  /// View > Units: the status bar's air data and the HUD (saved with the settings).
+  void set_units(Units u);
+  Units units() const { return units_; }
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -61,10 +71,12 @@ class MainWindow : public QMainWindow {
   void build_menus();  // main_window_menus.cpp
   void build_flight_menu();
   void build_view_menu();
+  void build_units_menu(QMenu* view);
   void build_other_menus();
   QAction* add_action(QMenu* menu, const char* name, const QString& text, const QKeySequence& keys,
                       std::function<void()> f);
   void tick();
+  void show_aircraft(const std::filesystem::path& aircraft_dir);
   void show_frame();
   void handle_input_events();
   void check_fault(const fdm::rt::Snapshot& s);
@@ -93,7 +105,7 @@ class MainWindow : public QMainWindow {
   ReplayBar* replay_bar_ = nullptr;
   QDockWidget* replay_dock_ = nullptr;
   QMessageBox* fault_box_;
-  QLabel *time_label_, *fdm_label_, *fps_label_, *device_label_, *record_label_;
+  QLabel *time_label_, *air_label_, *fdm_label_, *fps_label_, *device_label_, *record_label_;
   QTimer* timer_;
   QElapsedTimer created_, wall_, status_clock_;
   double first_frame_s_ = -1.0;  // wall time from construction to the first frame drawn
@@ -101,6 +113,7 @@ class MainWindow : public QMainWindow {
   std::uint64_t last_version_ = 0, last_events_ = 0, last_fault_step_ = ~0ull;
   std::uint64_t status_step_ = 0, status_frames_ = 0;
   double fps_ = 0.0, fdm_rate_ = 0.0;
+  Units units_ = Units::Aviation;
   bool autostart_ = false, manual_starter_ = false;
   double autostart_until_s_ = 0.0;
   // Benchmark: frames and time after the warm-up.

@@ -1,7 +1,8 @@
 #pragma once
 // The replay transport under the view: play/pause, speed x0.25 to x8, a seek slider over the
 // whole recording, a frame back and forward, and jumps to the previous and next mark (events,
-// faults, resets). It drives a fdm::record::Player; the window's timer calls refresh().
+// faults, resets), and "Take control" to fly on from the moment shown. It drives a
+// fdm::record::Player; the window's timer calls refresh().
 #include <QWidget>
 
 class QComboBox;
@@ -29,6 +30,8 @@ class ReplayBar : public QWidget {
  signals:
   /// The user moved the replay's time by hand (the window restarts its plots).
   void moved();
+  /// "Take control": fly on live from the replayed moment.
+  void take_control();
 
  private:
   void act(void (*f)(fdm::record::Player&));

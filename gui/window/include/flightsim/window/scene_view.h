@@ -12,6 +12,7 @@
 #include <osg/ref_ptr>
 
 #include "fdm/rt/snapshot.h"
+#include "flightsim/window/units.h"
 #include "scene/scene.h"
 
 namespace osgViewer {
@@ -35,6 +36,9 @@ class SceneView : public QOpenGLWidget {
   scene::View view() const { return request_.view; }
   void set_hud(bool on);
   bool hud() const { return hud_; }
+  /// The HUD's units.
+  void set_units(Units u);
+  Units units() const { return units_; }
   /// The date and the local time at simulated time zero; the sun moves on with simulated time.
   void set_time_of_day(int day_of_year, double local_time_h);
   /// Frames drawn so far (the benchmark counts them).
@@ -63,6 +67,7 @@ class SceneView : public QOpenGLWidget {
   fdm::rt::Snapshot snapshot_;
   scene::FrameRequest request_;
   double start_time_h_ = 12.0;
+  Units units_ = Units::Aviation;
   bool hud_ = false, checked_ = false;
   std::uint64_t frames_ = 0;
   QPoint drag_;
