@@ -3,9 +3,8 @@
      flies it: 2400 lb, flaps up, full rich. The engine is started on the parking brake; then
      brake off, full throttle, the runway heading held on the rudder and nose wheel, wings level,
      rotation at 55 KIAS (stick back), and once airborne the climb at 74 KIAS (V_Y). The CSV's
-     on_ground column tells the lift-off. Today it comes late (67 KCAS after 740 m, where the
-     handbook has about 55 KIAS and 310 m at this elevation): the thrust deficit of
-     docs/validation.md (static rpm 2035 with full rich mixture here). -->
+     on_ground column tells the lift-off: 66 KCAS after 443 m, where the handbook has about
+     55 KIAS and 310 m at this elevation (docs/validation.md). -->
 <scenario name="C172 take-off, runway 09, flaps up, 2400 lb">
   <vehicle file="../../aircraft/c172/aircraft.xml"/>
   <earth model="wgs84_rotating"/>
