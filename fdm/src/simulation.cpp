@@ -42,6 +42,23 @@ void Simulation::reset() {
   reposition(ic_);
 }
 
+void Simulation::restore(const RigidBodyState& s, std::uint64_t step_count, std::span<const double> discrete,
+                         std::span<const double> fuel_kg, const Controls& last_controls) {
+  if (s.components.size() != static_cast<Eigen::Index>(vehicle_->continuous_state_count()) ||
+      discrete.size() != discrete_.size() || fuel_kg.size() != fuel_kg_.size())
+    throw std::invalid_argument("simulation: the moment has " + std::to_string(s.components.size()) + " component, " +
+                                std::to_string(discrete.size()) + " discrete states and " +
+                                std::to_string(fuel_kg.size()) + " tanks; the vehicle " +
+                                std::to_string(vehicle_->continuous_state_count()) + ", " +
+                                std::to_string(discrete_.size()) + " and " + std::to_string(fuel_kg_.size()));
+  state_ = s;
+  step_count_ = step_count;
+  std::copy(discrete.begin(), discrete.end(), discrete_.begin());
+  std::copy(fuel_kg.begin(), fuel_kg.end(), fuel_kg_.begin());
+  mass_ = vehicle_->mass_with_fuel(fuel_kg_);  // as burn_fuel() and the vehicle's own loading compute it
+  controls_ = last_controls;
+}
+
 void Simulation::reposition(const InitialConditions& ic) {
   ic_ = ic;
   state_ = initial_state(ic_, env_);

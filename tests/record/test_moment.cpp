@@ -5,6 +5,8 @@
 // brakes moving, so every kind of internal state is in use: the engine's shaft speed
 // (continuous), the engine running and the tyres' friction anchors (discrete), the fuel burning
 // (the mass properties follow it).
+#include <algorithm>
+#include <atomic>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -66,24 +68,29 @@ fdm::rt::RuntimeConfig config(std::uint64_t end_step) {
   return cfg;
 }
 
-// Flies `sim` on a fake clock until `end_step`, with inputs_of(serial) and `at_start` sent
-// before the first step; returns the whole record stream.
+// Flies `sim` on a fake clock until `end_step`, with inputs_of(step number) and `at_start` sent
+// before the first step; returns the whole record stream. The inputs follow the step number, not
+// the record serial: a restore's command and moment records take serials of their own.
 std::vector<StreamRecord> fly(fdm::Simulation sim, const fdm::Controls& base, std::uint64_t end_step,
                               std::optional<Command> at_start = std::nullopt) {
   fdm::rt::Runtime* rt = nullptr;
   std::vector<StreamRecord> out;  // FDM thread only (the hook), read after join
-  std::uint64_t serial = 0;
+  // Until a restore has been applied the next step is the moment's (the steps of the simulation
+  // it replaces do not matter).
+  const bool restores = at_start && at_start->kind == Command::Kind::Restore;
+  const std::uint64_t floor_step = restores ? at_start->moment.step : 0;
+  std::uint64_t step = 0;
   FakeClock clock(0, [&](std::int64_t wake) {
     while (auto r = rt->next_record()) {
-      if (const auto* s = std::get_if<StepRecord>(&*r)) serial = s->serial;
+      if (const auto* s = std::get_if<StepRecord>(&*r)) step = s->step;
       out.push_back(*r);
     }
-    rt->set_inputs(inputs_of(base, serial + 1));
+    rt->set_inputs(inputs_of(base, std::max(step, floor_step) + 1));
     return wake;
   });
   fdm::rt::Runtime runtime(std::move(sim), config(end_step), &clock);
   rt = &runtime;
-  runtime.set_inputs(inputs_of(base, 1));
+  runtime.set_inputs(inputs_of(base, floor_step + 1));
   if (at_start) runtime.send(*at_start);
   runtime.start();
   runtime.join();
@@ -213,18 +220,27 @@ TEST(Moment, ARecordingStartedInMidFlightVerifies) {
     std::vector<std::uint8_t>& out_;
   };
   std::vector<std::uint8_t> bytes;  // written by the recorder thread, read after it stopped
-  // The fake clock lets the FDM thread run flat out; the ring holds the whole flight, so nothing
-  // is lost whenever the recorder drains it.
-  FakeClock clock;
+  // The fake clock lets the FDM thread run flat out, except that it waits at step 200 until the
+  // recorder has joined (else it might finish first); the ring holds the whole flight, so
+  // nothing is lost whenever the recorder drains it.
+  fdm::rt::Runtime* runtime = nullptr;
+  std::atomic<bool> joined{false};
+  FakeClock clock(0, [&](std::int64_t wake) {
+    if (runtime->snapshot().step >= 200)
+      while (!joined.load()) std::this_thread::yield();
+    return wake;
+  });
   const auto cfg = config(kEnd);
   fdm::rt::Runtime rt(f.start(), cfg, &clock);
+  runtime = &rt;
   rt.set_inputs(inputs_of(f.scenario.controls, 7));
   rt.start();
-  while (rt.snapshot().step < 200 && rt.snapshot().run_state != fdm::rt::RunState::Stopped) std::this_thread::yield();
+  while (rt.snapshot().step < 200) std::this_thread::yield();
   fdm::record::RecorderOptions ro;
   ro.log = [](std::string_view) {};
   fdm::record::Recorder recorder(rt, f.header(cfg), std::make_unique<SharedSink>(bytes), ro);
   recorder.start();
+  joined = true;
   rt.join();
   recorder.stop();
   ASSERT_EQ(recorder.status(), fdm::record::Recorder::Status::Stopped);

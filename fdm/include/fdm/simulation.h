@@ -58,6 +58,12 @@ class Simulation {
     state_ = s;
     step_count_ = step_count;
   }
+  /// Puts the simulation at a moment taken earlier (fdm/rt/moment.h): the state with its
+  /// component states, the step count, the components' discrete states, the fuel in each tank
+  /// (the mass properties follow) and the inputs of the last step. The initial conditions stay.
+  /// Throws std::invalid_argument if the sizes are not the vehicle's. Allocates nothing.
+  void restore(const RigidBodyState& s, std::uint64_t step_count, std::span<const double> discrete,
+               std::span<const double> fuel_kg, const Controls& last_controls);
   /// New initial conditions (a reposition): the state starts there, and reset() returns there.
   void reposition(const InitialConditions& ic);
   /// Another vehicle in the same place and motion (the mass properties change, the state stays).

@@ -30,7 +30,10 @@ void Recorder::start() {
   status_.store(Status::Recording, std::memory_order_release);
   // A flight under way: ask for the moment it is at. A runtime not started yet hands over its
   // starting moment by itself.
-  if (runtime_.joinable()) runtime_.send(rt::Command::record_moment());
+  if (runtime_.joinable()) {
+    join_step_ = runtime_.snapshot().step;
+    runtime_.send(rt::Command::record_moment());
+  }
   thread_ = std::thread([this] { run(); });
 }
 
@@ -38,7 +41,8 @@ void Recorder::start() {
 // record. The moment's state is also the recording's first frame.
 bool Recorder::take(const rt::StreamRecord& r) {
   const auto* m = std::get_if<rt::MomentRecord>(&r);
-  if (!started_ && !m) return false;
+  // The ring may still hold the moment of the thread's start: the file begins at the one asked for.
+  if (!started_ && (!m || m->moment.step < join_step_)) return false;
   writer_->add(r);
   if (!started_) {
     rt::StepRecord first;

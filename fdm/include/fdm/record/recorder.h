@@ -69,6 +69,7 @@ class Recorder {
   std::atomic<std::uint64_t> records_{0}, bytes_{0};
   std::uint64_t last_serial_ = 0;  // of the last record written (recorder thread)
   bool started_ = false;           // the first moment has been written (recorder thread)
+  std::uint64_t join_step_ = 0;    // a flight joined under way: its step then; older moments are not ours
   std::string error_;  // written before status_ becomes Failed (release), read after (acquire)
 };
 
