@@ -99,11 +99,14 @@ std::unique_ptr<ForceModel> read_constant_coefficient_body(const XmlDocument& do
 }
 
 Limits read_limits(const XmlDocument& doc, const XmlElement& e) {
-  doc.allow_only(e, {"max_load_factor", "min_load_factor", "never_exceed_speed"});
+  doc.allow_only(e, {"max_load_factor", "min_load_factor", "never_exceed_speed", "max_touchdown_sink_rate"});
   Limits l;
   l.max_load_factor = doc.optional_child_number(e, "max_load_factor", Quantity::Dimensionless);
   l.min_load_factor = doc.optional_child_number(e, "min_load_factor", Quantity::Dimensionless);
   l.never_exceed_ias_mps = doc.optional_child_number(e, "never_exceed_speed", Quantity::Velocity);
+  l.max_touchdown_sink_mps = doc.optional_child_number(e, "max_touchdown_sink_rate", Quantity::Velocity);
+  if (l.max_touchdown_sink_mps && !(*l.max_touchdown_sink_mps > 0.0))
+    doc.fail(doc.child(e, "max_touchdown_sink_rate"), "a positive sink rate", format_number(*l.max_touchdown_sink_mps));
   if (l.max_load_factor && !(*l.max_load_factor > 0.0))
     doc.fail(doc.child(e, "max_load_factor"), "a positive load factor", format_number(*l.max_load_factor));
   if (l.min_load_factor && !(*l.min_load_factor < 0.0))

@@ -1,6 +1,7 @@
 // Crash events of a landing: a C172 dropped onto flat ground from its resting attitude. The sink
-// rate at touchdown decides (RuntimeConfig::crash_sink_rate_mps, 3.66 m/s): dropped from 2 m it
-// touches down at some 6 m/s, a crash; from 0.3 m at under 2.5 m/s, a landing.
+// rate at touchdown decides (the aircraft file's max_touchdown_sink_rate, 10.2 ft/s = 3.11 m/s
+// from 14 CFR 23.473(d) and 23.727): dropped from 2 m it touches down at some 6 m/s, a crash; from
+// 0.3 m at under 2.5 m/s, a landing.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -64,7 +65,7 @@ TEST(CrashEvents, ADropFromTwoMetresIsAHardLanding) {
   // sqrt(2 g 1.7) = 5.77 to sqrt(2 g 2) = 6.26 m/s, taken at most one step (0.05 m/s) early.
   EXPECT_GT(hard->value, 5.7);
   EXPECT_LT(hard->value, 6.27);
-  EXPECT_EQ(hard->limit, 3.66);
+  EXPECT_NEAR(hard->limit, 10.2 * 0.3048, 1e-12);  // the vehicle's limit, not the runtime's default
   EXPECT_NEAR(hard->time_s, std::sqrt(2.0 * 2.0 / kG), 0.1);  // the fall takes 0.57 s (less from 1.7 m)
 }
 

@@ -695,5 +695,9 @@
     <max_load_factor>3.8</max_load_factor>
     <min_load_factor>-1.52</min_load_factor>
     <never_exceed_speed unit="kt">158</never_exceed_speed>
+    <!-- 14 CFR 23.473(d): the gear's limit descent velocity is 4.4 (W/S)^(1/4) ft/s with W/S in lb/ft2,
+         2400 lb / 174 ft2 -> 8.5 ft/s; 23.727 asks it to absorb the reserve energy at 1.2 times that:
+         10.2 ft/s. A touchdown sinking faster is a crash (the runtime's HardLanding event). -->
+    <max_touchdown_sink_rate unit="ft/s">10.2</max_touchdown_sink_rate>
   </limits>
 </vehicle>

@@ -302,5 +302,8 @@
   </rotors>
   <limits>
     <never_exceed_speed unit="kt">130</never_exceed_speed>  <!-- csv max_speed_Vne -->
+    <!-- 14 CFR 27.725: the skid gear's limit drop test is from 13 in, sqrt(2 g 0.33 m) = 2.54 m/s;
+         27.727 asks for the reserve energy of 1.5 times that height: 2.54 sqrt(1.5) = 3.1 m/s. -->
+    <max_touchdown_sink_rate unit="m/s">3.1</max_touchdown_sink_rate>
   </limits>
 </vehicle>

@@ -17,6 +17,7 @@ struct Limits {
   std::optional<double> max_load_factor;       // positive g limit, body -z
   std::optional<double> min_load_factor;       // negative g limit
   std::optional<double> never_exceed_ias_mps;  // V_NE, indicated
+  std::optional<double> max_touchdown_sink_mps;  // sink rate the gear absorbs; beyond it a landing is a crash
 };
 
 /// A fuel tank: a variable point mass (spec 2.7) at the tank's centre.

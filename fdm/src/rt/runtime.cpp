@@ -329,7 +329,8 @@ void Runtime::check_limits(const InstrumentData& d) {
   const bool touching = d.wheels_on_ground > 0;
   if (touching && !touching_) {
     const double sink_mps = std::max(-last_vertical_speed_, descent_mps);
-    if (sink_mps > config_.crash_sink_rate_mps) raise(EventKind::HardLanding, sink_mps, config_.crash_sink_rate_mps);
+    const double limit_mps = sim_.vehicle().limits().max_touchdown_sink_mps.value_or(config_.crash_sink_rate_mps);
+    if (sink_mps > limit_mps) raise(EventKind::HardLanding, sink_mps, limit_mps);
   }
   touching_ = touching;
   last_vertical_speed_ = d.vertical_speed_mps;

@@ -61,7 +61,7 @@ struct RuntimeConfig {
   /// 3.66 m/s (12 ft/s): the largest limit descent velocity of a normal-category airplane's
   /// gear, 10 ft/s (14 CFR 23.473(d)), times the 1.2 at which it must still absorb the reserve
   /// energy without failing (23.727); beyond that the gear is expected to fail.
-  double crash_sink_rate_mps = 3.66;
+  double crash_sink_rate_mps = 3.66;  // for a vehicle whose <limits> give no max_touchdown_sink_rate
   /// Stop by itself after this many steps since the last reset (0: run until shut down).
   std::uint64_t end_step = 0;
   /// Longest single sleep, so commands are seen promptly even with long steps or while paused.
