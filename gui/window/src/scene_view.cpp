@@ -90,6 +90,7 @@ void SceneView::paintGL() {
   cam->setViewMatrix(fc.view);
   cam->setProjectionMatrix(fc.projection);
   cam->setCullMask(fc.cull_mask);
+  cam->setLODScale(fc.lod_scale);  // the tower's zoom must not magnify a coarse terrain level
   if (!checked_) {
     checked_ = true;
     try {
