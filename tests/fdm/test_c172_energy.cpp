@@ -7,7 +7,6 @@
 #include <fstream>
 #include <iterator>
 #include <memory>
-#include <regex>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -25,8 +24,14 @@ std::shared_ptr<const fdm::Vehicle> c172_glider() {
   const auto file = flightsim::test::data_dir() / "aircraft/c172/aircraft.xml";
   std::ifstream in(file);
   const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string glider = std::regex_replace(xml, std::regex("<propulsion>[\\s\\S]*</propulsion>"), "");
-  EXPECT_NE(glider.size(), xml.size());
+  // Cut the section out by hand: std::regex recurses per character and overflows the stack on a
+  // 30 kB file under AddressSanitizer.
+  const std::string open = "<propulsion>", close = "</propulsion>";
+  const std::size_t from = xml.find(open), to = xml.find(close);
+  EXPECT_NE(from, std::string::npos);
+  EXPECT_NE(to, std::string::npos);
+  std::string glider = xml;
+  glider.erase(from, to + close.size() - from);
   return fdm::parse_vehicle(glider, file);
 }
 
