@@ -103,7 +103,9 @@ TEST_F(InputThreadTest, UnplugHoldsWarnsAndReplugResumes) {
   stick = std::make_unique<VirtualDevice>(SDL_JOYSTICK_TYPE_FLIGHT_STICK, 2, 2, 0, "Thread Stick");
   stick->axis(1, 32767);
   ASSERT_TRUE(wait_for([&] { return std::abs(published.load().pitch - 1.0) < 1e-12; }));
-  EXPECT_TRUE(input.status().warning.empty());
+  // The status is published after the controls within the same cycle: wait for it rather than
+  // read it once (under TSan the reader saw the cycle between the two).
+  EXPECT_TRUE(wait_for([&] { return input.status().warning.empty(); }));
 }
 
 TEST_F(InputThreadTest, ACorruptMappingFileIsReportedAndSaveWritesANewOne) {
