@@ -67,7 +67,7 @@ void PropulsionUnit::update(const FlightConditions& c, std::span<const double> x
   const double omega = x[0];
   const bool running = d[0] > 0.5;
   const bool sparks = c.controls.magnetos > 0;
-  const bool burns = PistonEngine::power_factor(engine_.fuel_air_ratio_of(c.controls.mixture, c.air.density_kg_m3)) > 0.0;
+  const bool burns = engine_.burns(c.controls.mixture, c.air.density_kg_m3);
   if (running)
     d[0] = sparks && burns && omega >= p_.stall_omega_rad_s ? 1.0 : 0.0;
   else

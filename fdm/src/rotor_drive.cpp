@@ -68,7 +68,7 @@ RotorDriveOutput RotorDrive::evaluate(const Controls& c, const AtmosphereState& 
 bool RotorDrive::running_after(const Controls& c, const AtmosphereState& air, const RotorDriveState& s) const {
   const double omega_e = p_.gear_ratio * s.rotor_omega_rad_s - s.slip_rad_s;
   const bool sparks = c.magnetos > 0;
-  const bool burns = PistonEngine::power_factor(PistonEngine::fuel_air_ratio(c.mixture, air.density_kg_m3)) > 0.0;
+  const bool burns = engine_.burns(c.mixture, air.density_kg_m3);  // this engine's carburettor
   return sparks && burns && omega_e >= (s.running ? p_.stall_omega_rad_s : p_.catch_omega_rad_s);
 }
 

@@ -131,19 +131,19 @@ TrimTarget read_trim_target(const XmlDocument& doc, const XmlElement& e, const E
   return t;
 }
 
-void solve_trimmed_start(const XmlDocument& doc, const XmlElement& e, Scenario& s) {
+void solve_trimmed_start(const XmlDocument& doc, const XmlElement& e, const Vehicle& vehicle, Scenario& s) {
   const Environment env = s.environment();
-  const auto vehicle = load_scenario_vehicle(s);
-  const TrimTarget target = read_trim_target(doc, e, env, *vehicle);
-  const TrimResult r = trim(*vehicle, env, target);
-  if (!r.converged) doc.fail(e, "a steady flight that " + vehicle->name() + " can fly", r.failure);
+  const TrimTarget target = read_trim_target(doc, e, env, vehicle);
+  const TrimResult r = trim(vehicle, env, target);
+  if (!r.converged) doc.fail(e, "a steady flight that " + vehicle.name() + " can fly", r.failure);
   s.initial = r.initial;
   s.controls = r.controls;
 }
 
 // <ground_start>: at rest on the gear, at a latitude, longitude and heading or on a runway of
 // the default airfield, with the parking brake set.
-void solve_ground_start(const XmlDocument& doc, const XmlElement& e, Scenario& s) {
+void solve_ground_start(const XmlDocument& doc, const XmlElement& e, std::shared_ptr<const Vehicle> vehicle,
+                        Scenario& s) {
   doc.allow_only(e, {"latitude", "longitude", "heading", "runway", "distance_from_threshold"});
   GroundStart g;
   if (const XmlElement* rwy = doc.optional_child(e, "runway")) {
@@ -159,7 +159,7 @@ void solve_ground_start(const XmlDocument& doc, const XmlElement& e, Scenario& s
     g.heading_rad = doc.optional_child_number(e, "heading", Quantity::Angle).value_or(0.0);
   }
   try {
-    s.initial = ground_start(load_scenario_vehicle(s), s.environment(), g);
+    s.initial = ground_start(std::move(vehicle), s.environment(), g);
   } catch (const std::runtime_error& err) {
     if (dynamic_cast<const FileError*>(&err)) throw;
     doc.fail(e, "a place where the vehicle can stand on its gear", err.what());
@@ -183,8 +183,7 @@ void read_run(const XmlDocument& doc, const XmlElement& e, Scenario& s) {
              format_number(s.output_interval_s / s.step_s) + " steps");
 }
 
-// <loading>: <station name=".."> and <fuel tank=".."> masses, then an optional <total_mass>. The
-// vehicle is loaded here once so that a limit it breaks is reported at this element.
+// <loading>: <station name=".."> and <fuel tank=".."> masses, then an optional <total_mass>.
 void read_loading(const XmlDocument& doc, const XmlElement& load, Scenario& s) {
   doc.allow_only(load, {"station", "fuel", "total_mass"});
   for (const XmlElement* e : doc.children(load, "station"))
@@ -196,11 +195,16 @@ void read_loading(const XmlDocument& doc, const XmlElement& load, Scenario& s) {
     if (!(*s.total_mass_kg > 0.0 && *s.total_mass_kg < 1e9))
       doc.fail(doc.child(load, "total_mass"), "a positive mass below 1e9 kg", format_number(*s.total_mass_kg) + " kg");
   }
-  if (s.loading.station_mass_kg.empty() && s.loading.fuel_mass_kg.empty()) return;
+}
+
+// The scenario's vehicle, loaded once for what the file needs of it (its loading's limits, a
+// trimmed or a ground start); a limit the loading breaks is reported at <loading>.
+std::shared_ptr<const Vehicle> loaded_vehicle(const XmlDocument& doc, const XmlElement* load, const Scenario& s) {
   try {
-    (void)load_vehicle(s.vehicle_file)->with_loading(s.loading);
+    return load_scenario_vehicle(s);
   } catch (const LoadingError& e) {
-    doc.fail(load, "a loading within the aircraft's limits (" + s.vehicle_file.filename().string() + ")", e.what());
+    if (!load) throw;  // not reached: only a <loading> can break a limit
+    doc.fail(*load, "a loading within the aircraft's limits (" + s.vehicle_file.filename().string() + ")", e.what());
   }
 }
 
@@ -229,10 +233,14 @@ Scenario read_scenario(const XmlDocument& doc) {
   if (starts != 1)
     doc.fail(root, "exactly one of <initial_state>, <trimmed_start> and <ground_start>", starts ? "several" : "none");
   read_run(doc, doc.child(root, "run"), s);
-  if (const XmlElement* load = doc.optional_child(root, "loading")) read_loading(doc, *load, s);
+  const XmlElement* load = doc.optional_child(root, "loading");
+  if (load) read_loading(doc, *load, s);
   if (given) read_initial_state(doc, *given, s.initial);
-  if (trimmed) solve_trimmed_start(doc, *trimmed, s);
-  if (ground) solve_ground_start(doc, *ground, s);
+  const bool limits_to_check = !s.loading.station_mass_kg.empty() || !s.loading.fuel_mass_kg.empty();
+  std::shared_ptr<const Vehicle> loaded;
+  if (limits_to_check || trimmed || ground) loaded = loaded_vehicle(doc, load, s);
+  if (trimmed) solve_trimmed_start(doc, *trimmed, *loaded, s);
+  if (ground) solve_ground_start(doc, *ground, loaded, s);
   if (const XmlElement* ev = doc.optional_child(root, "events")) s.events = read_events(doc, *ev);
   return s;
 }

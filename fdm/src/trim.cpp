@@ -333,14 +333,6 @@ class RotorcraftTrimProblem : public Unknowns {
   Vehicle::ComponentStart start_;
 };
 
-bool is_rotorcraft(const Vehicle& v, const Environment& env) {
-  const Vehicle::ComponentStart start = v.component_start(true);
-  InitialConditions ic;
-  ic.in_flight = true;
-  const FlightConditions fc = flight_conditions(initial_state(ic, env), env);
-  return v.read(fc, start.continuous, start.discrete).rotor_rpm > 0.0;
-}
-
 // What the result reports once the solver has ended, for either kind of problem.
 template <class Problem>
 TrimResult result_of(const Problem& problem, const Solution& s, const Vehicle& vehicle, const Environment& env) {
@@ -373,6 +365,14 @@ TrimResult result_of(const Problem& problem, const Solution& s, const Vehicle& v
 }
 
 }  // namespace
+
+bool is_rotorcraft(const Vehicle& v, const Environment& env) {
+  const Vehicle::ComponentStart start = v.component_start(true);
+  InitialConditions ic;
+  ic.in_flight = true;
+  const FlightConditions fc = flight_conditions(initial_state(ic, env), env);
+  return v.read(fc, start.continuous, start.discrete).rotor_rpm > 0.0;
+}
 
 TrimResult trim(const Vehicle& vehicle, const Environment& env, const TrimTarget& target) {
   if (is_rotorcraft(vehicle, env)) {

@@ -10,7 +10,7 @@ find_package(OpenSceneGraph REQUIRED COMPONENTS osgGA osgViewer)  # the embedded
 
 add_library(flightsim_window_core STATIC
   src/flight_setup.cpp src/control_handover.cpp src/status_text.cpp src/window_options.cpp
-  src/vehicle_kind.cpp src/units.cpp src/loading_check.cpp)
+  src/units.cpp src/loading_check.cpp)
 target_include_directories(flightsim_window_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(flightsim_window_core PUBLIC fdm fdm_rt fdm_record PRIVATE flightsim_options)
 

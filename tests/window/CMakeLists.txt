@@ -4,7 +4,7 @@
 #  window_tests: the main window itself. A QOpenGLWidget needs Qt's xcb platform (it crashes on
 #    offscreen: platform notes section 4), so ctest runs the program, also for test discovery,
 #    through xvfb.sh (xvfb-run at 1280x720x24); without xcb the tests skip.
-add_executable(window_core_tests test_window_core.cpp test_vehicle_kind.cpp test_units.cpp)
+add_executable(window_core_tests test_window_core.cpp test_units.cpp)
 target_link_libraries(window_core_tests PRIVATE flightsim_window_core test_support GTest::gtest_main flightsim_options)
 gtest_discover_tests(window_core_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "window")
 

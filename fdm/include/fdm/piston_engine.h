@@ -92,6 +92,10 @@ class PistonEngine {
   double best_power_mixture_of(double density_kg_m3) const {
     return best_power_mixture(density_kg_m3, p_.full_rich_fuel_air_ratio);
   }
+  /// Whether this mixture burns at all in this air (between the lean and rich limits).
+  bool burns(double mixture, double density_kg_m3) const {
+    return power_factor(fuel_air_ratio_of(mixture, density_kg_m3)) > 0.0;
+  }
   /// F_p: 1 at kBestPowerFar, 0 at and beyond the lean and rich limits.
   static double power_factor(double fuel_air_ratio);
 

@@ -42,6 +42,9 @@ class RotorSystem final : public ForceModel {
 
   const MainRotor& main_rotor() const { return main_; }
   const TailRotor& tail_rotor() const { return tail_; }
+  std::optional<double> best_power_mixture(double density_kg_m3) const override {
+    return drive_.engine().best_power_mixture_of(density_kg_m3);
+  }
   const RotorDrive& drive() const { return drive_; }
 
  private:

@@ -61,6 +61,11 @@ struct TrimResult {
   int iterations = 0;
 };
 
+/// True for a vehicle with a rotor: started in flight (engines running), its components report a
+/// rotor speed. Trim solves such a vehicle as a rotorcraft; the window gives its keys to the
+/// collective. Asked of the components, never of the name.
+bool is_rotorcraft(const Vehicle& v, const Environment& env);
+
 /// Solves for steady flight. Throws std::invalid_argument unless exactly two of airspeed, climb
 /// and throttle are given.
 TrimResult trim(const Vehicle& vehicle, const Environment& env, const TrimTarget& target);

@@ -7,7 +7,7 @@
 #include "fdm/geodesy.h"
 #include "fdm/record/session.h"
 #include "fdm/record/sink.h"
-#include "flightsim/window/vehicle_kind.h"
+#include "fdm/trim.h"
 
 namespace flightsim::window {
 namespace {
@@ -63,7 +63,7 @@ fdm::InitialConditions initial_from(const fdm::rt::Snapshot& s) {
 FlightSession::FlightSession(const std::filesystem::path& scenario_file, SessionOptions options)
     : scenario_file_(scenario_file), scenario_(fdm::load_scenario(scenario_file)),
       vehicle_(fdm::load_scenario_vehicle(scenario_)),
-      rotorcraft_(window::is_rotorcraft(*vehicle_, scenario_.environment())), options_(std::move(options)) {
+      rotorcraft_(fdm::is_rotorcraft(*vehicle_, scenario_.environment())), options_(std::move(options)) {
   auto log = [this](std::string_view line) {
     std::lock_guard lock(log_mutex_);
     scheduling_ = line;

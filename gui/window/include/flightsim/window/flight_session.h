@@ -40,7 +40,7 @@ class FlightSession {
   const fdm::Scenario& scenario() const { return scenario_; }
   const std::filesystem::path& scenario_file() const { return scenario_file_; }
   const fdm::Vehicle& vehicle() const { return *vehicle_; }
-  /// A helicopter (the vehicle has a rotor: vehicle_kind.h).
+  /// A helicopter (the vehicle has a rotor: fdm::is_rotorcraft).
   bool rotorcraft() const { return rotorcraft_; }
   input::InputThread* input() { return input_.get(); }
   /// Why there is no input thread (SDL could not start), or empty.

@@ -1,14 +1,15 @@
-// The window knows a helicopter by its rotor, not by its name.
+// A helicopter is known by its rotor, not by its name (fdm::is_rotorcraft: trim and the window).
 #include <memory>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "fdm/trim.h"
 #include "fdm/vehicle_reader.h"
-#include "flightsim/window/vehicle_kind.h"
 
-namespace flightsim::window {
 namespace {
+
+using fdm::is_rotorcraft;
 
 const std::filesystem::path kData = FLIGHTSIM_DATA_DIR;
 
@@ -31,4 +32,3 @@ TEST(VehicleKind, TheNameDoesNotMakeAHelicopter) {
 }
 
 }  // namespace
-}  // namespace flightsim::window
