@@ -163,7 +163,6 @@ TEST(Moment, TheMassPropertiesFollowFromTheFuelToTheBit) {
 // The recorded take-off, restored at frame k on a runtime that had flown elsewhere, goes on
 // with the same inputs to the same states as the recording, bit for bit.
 TEST(Moment, TakingControlAtARecordedFrameFliesTheRecordedFlight) {
-  if (!fdm::rt::restore_supported()) GTEST_SKIP() << "this build's Simulation has no restore()";
   const Flight& f = flight();
   const std::uint64_t kEnd = 700, kAt = 520;
   const auto cfg = config(kEnd);
@@ -207,7 +206,6 @@ TEST(Moment, AMomentOfAnotherVehicleIsRejected) {
 // The recorder joins a flight under way (as the window's record button does): the file starts
 // with the complete moment it joined at, and re-simulates bit for bit from there.
 TEST(Moment, ARecordingStartedInMidFlightVerifies) {
-  if (!fdm::rt::restore_supported()) GTEST_SKIP() << "this build's Simulation has no restore()";
   const Flight& f = flight();
   const std::uint64_t kEnd = 1500;
   struct SharedSink final : fdm::record::Sink {

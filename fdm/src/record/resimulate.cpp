@@ -74,7 +74,6 @@ class Replayer {
     const auto* m = rec_.log.empty() ? nullptr : std::get_if<rt::MomentRecord>(&rec_.log.front());
     if (m && m->serial == first_serial) {
       ++next_;
-      if (first_serial == 0 && !rt::restore_supported()) return true;
       return restore(*m, incomplete);
     }
     if (first_serial == 0) return true;
@@ -87,10 +86,6 @@ class Replayer {
     const std::string why = m.complete ? rt::misfit(sim_, m.moment) : "the vehicle has more internal states than a recording holds";
     if (!why.empty()) {
       incomplete = "the moment after step " + std::to_string(m.serial) + " cannot be restored: " + why;
-      return false;
-    }
-    if (!rt::restore_supported()) {
-      incomplete = "the moment after step " + std::to_string(m.serial) + " cannot be restored by this build";
       return false;
     }
     rt::restore(sim_, m.moment);

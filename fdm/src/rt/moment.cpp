@@ -4,30 +4,6 @@
 #include <stdexcept>
 
 namespace fdm::rt {
-namespace {
-
-// Simulation::restore sets what a Simulation does not otherwise let anyone set (the discrete
-// states, the fuel and the mass that follows it). Detected rather than called directly, so this
-// file builds against a Simulation that does not have it yet (restore_supported() says which).
-template <class S>
-concept Restorable = requires(S& s, const RigidBodyState& st, std::span<const double> d, const Controls& c) {
-  s.restore(st, std::uint64_t{}, d, d, c);
-};
-
-template <class S>
-bool restore_into(S& sim, const Moment& m) {
-  if constexpr (Restorable<S>) {
-    sim.restore(from_plain(m.state), m.step, std::span<const double>(m.discrete.data(), m.discrete_count),
-                std::span<const double>(m.fuel_kg.data(), m.tank_count), m.controls);
-    return true;
-  } else {
-    (void)sim;
-    (void)m;
-    return false;
-  }
-}
-
-}  // namespace
 
 bool capture(const Simulation& sim, const Freezes& freezes, Moment& out) {
   const auto& discrete = sim.discrete_states();
@@ -60,10 +36,8 @@ std::string misfit(const Simulation& sim, const Moment& m) {
 
 void restore(Simulation& sim, const Moment& m) {
   if (const std::string why = misfit(sim, m); !why.empty()) throw std::invalid_argument("restore: " + why);
-  if (!restore_into(sim, m))
-    throw std::logic_error("restore: this build's Simulation cannot set discrete states and fuel (Simulation::restore)");
+  sim.restore(from_plain(m.state), m.step, std::span<const double>(m.discrete.data(), m.discrete_count),
+              std::span<const double>(m.fuel_kg.data(), m.tank_count), m.controls);
 }
-
-bool restore_supported() { return Restorable<Simulation>; }
 
 }  // namespace fdm::rt

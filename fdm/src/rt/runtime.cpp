@@ -37,7 +37,7 @@ bool acceptable(const Command& c) {
 
 // A moment is restored only into the vehicle it was taken from (the same numbers of states).
 bool restorable(const Command& c, const Simulation& sim) {
-  return restore_supported() && misfit(sim, c.moment).empty();
+  return misfit(sim, c.moment).empty();
 }
 
 std::int64_t seconds_to_ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }

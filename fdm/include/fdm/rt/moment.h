@@ -45,8 +45,4 @@ std::string misfit(const Simulation& sim, const Moment& m);
 /// std::invalid_argument when the moment does not fit the vehicle (misfit()). Allocates nothing.
 void restore(Simulation& sim, const Moment& m);
 
-/// Whether restore() can set the components' discrete states and the fuel of this build's
-/// Simulation (Simulation::restore); without it restore() throws std::logic_error.
-bool restore_supported();
-
 }  // namespace fdm::rt
