@@ -497,6 +497,9 @@ double non_negative(const XmlDocument& doc, const XmlElement& parent, const char
 }
 bool boolean(const XmlDocument& doc, const XmlElement& e) { return fdm::boolean(doc, e); }
 PistonEngine piston_engine(const XmlDocument& doc, const XmlElement& e) { return read_piston_engine(doc, e); }
+Table1D table(const XmlDocument& doc, const XmlElement& t, const char* x_name, Quantity x_quantity) {
+  return read_table(doc, t, Variable{x_name, x_quantity});
+}
 }  // namespace readers
 
 void read_landing_gear(const XmlDocument& doc, const XmlElement& e, std::vector<std::unique_ptr<ForceModel>>& models) {

@@ -9,6 +9,7 @@
 #include "fdm/force_model.h"
 #include "fdm/loading.h"
 #include "fdm/piston_engine.h"
+#include "fdm/table.h"
 #include "fdm/units.h"
 #include "xml_document.h"
 
@@ -36,6 +37,8 @@ double positive(const XmlDocument& doc, const XmlElement& parent, const char* na
 double non_negative(const XmlDocument& doc, const XmlElement& parent, const char* name, Quantity q);
 bool boolean(const XmlDocument& doc, const XmlElement& e);
 PistonEngine piston_engine(const XmlDocument& doc, const XmlElement& e);
+/// A <table x="x_name" x_unit=".."> of rows "x y": x of quantity x_quantity, y dimensionless.
+Table1D table(const XmlDocument& doc, const XmlElement& t, const char* x_name, Quantity x_quantity);
 }  // namespace readers
 
 /// The whole <landing_gear> and <propulsion> sections (names unique, at least one of each).
