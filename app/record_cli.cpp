@@ -62,7 +62,7 @@ Args parse(std::string_view cmd, std::span<const std::string_view> args, std::in
 }
 
 fdm::record::Recording read_with_warnings(const std::filesystem::path& file, std::ostream& err) {
-  fdm::record::Recording rec = fdm::record::read_recording(file);
+  fdm::record::Recording rec = fdm::record::open_recording(file);  // streamed: memory does not grow with its length
   for (const auto& w : rec.warnings) err << "flightsim: warning: " << w << "\n";
   return rec;
 }
@@ -90,7 +90,7 @@ int verify(const Args& a, std::ostream& out, std::ostream& err) {
       err << "flightsim: warning: scenario file " << h.scenario_file << " is " << to_string(scenario) << "\n";
   }
   const auto r = fdm::record::resimulate(rec, fdm::record::load_simulation(rec.header),
-                                         progress_to(err, rec.frames.size(), "verify"));
+                                         progress_to(err, rec.frame_count(), "verify"));
   if (r.divergence) {
     const auto& d = *r.divergence;
     out << a.file.string() << ": DIVERGES at step " << d.serial << " (t = " << d.time_s << " s) after " << r.frames_checked
@@ -127,9 +127,9 @@ int info(const Args& a, std::ostream& out, std::ostream& err) {
       << to_string(fdm::record::check_file(h.scenario_file, {h.scenario_crc32, h.scenario_bytes})) << ")\n"
       << "scenario   " << (h.scenario.empty() ? "(none)" : h.scenario) << "\n"
       << "recorded   " << fdm::record::utc_time(rec, 0.0) << "\n"
-      << "duration   " << rec.duration_s() << " s, " << rec.frames.size() << " frames, step " << h.step_s << " s ("
+      << "duration   " << rec.duration_s() << " s, " << rec.frame_count() << " frames, step " << h.step_s << " s ("
       << 1.0 / h.step_s << " Hz)\n"
-      << "size       " << (rec.frames.empty() ? 0.0 : static_cast<double>(rec.file_bytes) / static_cast<double>(rec.frames.size()))
+      << "size       " << (rec.frame_count() == 0 ? 0.0 : static_cast<double>(rec.file_bytes) / static_cast<double>(rec.frame_count()))
       << " bytes per frame\n"
       << "checksums  " << rec.chunks << " chunks good, " << rec.bad_chunks << " bad" << (rec.truncated ? ", file cut short" : "")
       << (rec.end ? ", closed normally" : ", NOT closed (the recorder was killed or failed)") << "\n";
@@ -153,22 +153,23 @@ double parse_seconds(const std::string& s) {
   return v;
 }
 
-void export_csv(const fdm::record::Recording& rec, fdm::Simulation scratch, std::ostream& o,
-                const fdm::record::ExportOptions& opt) {
+std::size_t export_csv(const fdm::record::Recording& rec, fdm::Simulation scratch, std::ostream& o,
+                       const fdm::record::ExportOptions& opt) {
   write_csv_header(o, fdm::kTrajectoryColumns);
-  const auto frames = fdm::record::select_frames(rec, opt.interval_s);
-  for (std::size_t n = 0; n < frames.size(); ++n) {
-    write_csv_row(o, fdm::as_array(fdm::record::sample_frame(rec, rec.frames[frames[n]], scratch)));
-    if (opt.progress && n % 4096 == 0) opt.progress(static_cast<double>(n) / static_cast<double>(frames.size()));
-  }
+  std::size_t n = 0;
+  const std::size_t frames = fdm::record::for_each_selected(rec, opt.interval_s, [&](const fdm::record::Frame& f, double done) {
+    write_csv_row(o, fdm::as_array(fdm::record::sample_frame(rec, f, scratch)));
+    if (opt.progress && n++ % 4096 == 0) opt.progress(done);
+  });
   if (opt.progress) opt.progress(1.0);
+  return frames;
 }
 
 int export_to(const Args& a, std::ostream& out, std::ostream& err) {
   const auto format = a.options.find("--format"), to = a.options.find("-o");
   if (format == a.options.end()) throw Usage{"export: expected --format csv|acmi|kml"};
   if (to == a.options.end()) throw Usage{"export: expected -o OUT"};
-  using Writer = void (*)(const fdm::record::Recording&, fdm::Simulation, std::ostream&, const fdm::record::ExportOptions&);
+  using Writer = std::size_t (*)(const fdm::record::Recording&, fdm::Simulation, std::ostream&, const fdm::record::ExportOptions&);
   const std::map<std::string, Writer, std::less<>> writers{
       {"csv", export_csv}, {"acmi", fdm::record::export_acmi}, {"kml", fdm::record::export_kml}};
   const auto writer = writers.find(format->second);
@@ -177,16 +178,16 @@ int export_to(const Args& a, std::ostream& out, std::ostream& err) {
   fdm::record::ExportOptions opt;
   const auto interval = a.options.find("--interval");
   opt.interval_s = interval != a.options.end() ? parse_seconds(interval->second) : rec.header.output_interval_s;
-  opt.progress = progress_to(err, rec.frames.size(), "export");
+  opt.progress = progress_to(err, rec.frame_count(), "export");
   // Written under a temporary name and renamed when complete (as run does with its CSV).
   const std::filesystem::path path = to->second, part = path.string() + ".part";
   std::ofstream o(part);
   if (!o) throw fdm::FileError(path, 0, "", "a writable file", "none");
-  writer->second(rec, fdm::record::load_simulation(rec.header), o, opt);
+  const std::size_t frames = writer->second(rec, fdm::record::load_simulation(rec.header), o, opt);
   o.close();
   if (!o) throw fdm::FileError(path, 0, "", "a complete write", "an I/O error");
   std::filesystem::rename(part, path);
-  out << "exported " << fdm::record::select_frames(rec, opt.interval_s).size() << " frames to " << path.string() << "\n";
+  out << "exported " << frames << " frames to " << path.string() << "\n";
   return 0;
 }
 

@@ -42,26 +42,44 @@ std::string escape_acmi(const std::string& s) {
 
 // Calls `each` for every selected frame with its sample, reporting progress every 1 %.
 template <class F>
-void for_each_sample(const Recording& rec, Simulation& scratch, const ExportOptions& opt, F&& each) {
-  const auto frames = select_frames(rec, opt.interval_s);
-  const std::size_t every = std::max<std::size_t>(1, frames.size() / 100);
-  for (std::size_t n = 0; n < frames.size(); ++n) {
-    const Frame& f = rec.frames[frames[n]];
+std::size_t for_each_sample(const Recording& rec, Simulation& scratch, const ExportOptions& opt, F&& each) {
+  int reported = -1;
+  const std::size_t n = for_each_selected(rec, opt.interval_s, [&](const Frame& f, double done) {
     each(f, sample_frame(rec, f, scratch));
-    if (opt.progress && n % every == 0) opt.progress(static_cast<double>(n) / static_cast<double>(frames.size()));
-  }
+    if (opt.progress && static_cast<int>(done * 100.0) != reported) opt.progress(done);
+    reported = static_cast<int>(done * 100.0);
+  });
   if (opt.progress) opt.progress(1.0);
+  return n;
+}
+
+// Frames whose step is a multiple of this pick the interval.
+std::uint64_t steps_per_interval(const Recording& rec, double interval_s) {
+  const double ratio = interval_s / rec.header.step_s;
+  return static_cast<std::uint64_t>(ratio >= 1.0 && ratio < 1e15 ? std::llround(ratio) : 1);
 }
 
 }  // namespace
 
 std::vector<std::size_t> select_frames(const Recording& rec, double interval_s) {
-  const double ratio = interval_s / rec.header.step_s;
-  const auto every = static_cast<std::uint64_t>(ratio >= 1.0 && ratio < 1e15 ? std::llround(ratio) : 1);
+  const std::uint64_t every = steps_per_interval(rec, interval_s);
   std::vector<std::size_t> out;
-  for (std::size_t i = 0; i < rec.frames.size(); ++i)
-    if (rec.frames[i].step % every == 0) out.push_back(i);
+  for (std::size_t i = 0; i < rec.frame_count(); ++i)
+    if (rec.frame(i).step % every == 0) out.push_back(i);
   return out;
+}
+
+std::size_t for_each_selected(const Recording& rec, double interval_s, const std::function<void(const Frame&, double)>& each) {
+  const std::uint64_t every = steps_per_interval(rec, interval_s);
+  const std::size_t frames = rec.frame_count();
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < frames; ++i) {
+    const Frame f = rec.frame(i);
+    if (f.step % every != 0) continue;
+    each(f, static_cast<double>(i) / static_cast<double>(frames));
+    ++n;
+  }
+  return n;
 }
 
 TrajectoryPoint sample_frame(const Recording& rec, const Frame& f, Simulation& scratch) {
@@ -83,13 +101,13 @@ std::string utc_time(const Recording& rec, double timeline_s) {
 
 // ACMI 2.1: object 0 is the recording (reference time, title), object 1 the aircraft; "T=" is
 // longitude|latitude|altitude [deg, deg, m]|roll|pitch|yaw [deg]; events as Event=Message.
-void export_acmi(const Recording& rec, Simulation scratch, std::ostream& out, const ExportOptions& opt) {
+std::size_t export_acmi(const Recording& rec, Simulation scratch, std::ostream& out, const ExportOptions& opt) {
   out << "FileType=text/acmi/tacview\nFileVersion=2.1\n";
   out << "0,ReferenceTime=" << utc_time(rec, 0.0) << ",DataSource=flightsim,Title="
       << escape_acmi(rec.header.scenario.empty() ? rec.header.aircraft : rec.header.scenario) << "\n";
   std::size_t next_event = 0;
   bool first = true;
-  for_each_sample(rec, scratch, opt, [&](const Frame& f, const TrajectoryPoint& p) {
+  return for_each_sample(rec, scratch, opt, [&](const Frame& f, const TrajectoryPoint& p) {
     out << '#' << num(rec.timeline_s(f.serial)) << '\n';
     for (; next_event < rec.events.size() && rec.events[next_event].serial <= f.serial; ++next_event) {
       const auto& e = rec.events[next_event].event;
@@ -108,9 +126,9 @@ void export_acmi(const Recording& rec, Simulation scratch, std::ostream& out, co
 // a gx:coord (longitude latitude altitude) and a gx:angles (heading tilt roll, degrees) per
 // frame, and the Model it moves. Altitudes are above the WGS-84 ellipsoid (absolute mode reads
 // them as above sea level: the geoid undulation, tens of metres, is not removed).
-void export_kml(const Recording& rec, Simulation scratch, std::ostream& out, const ExportOptions& opt) {
-  std::string whens, coords, angles;
-  for_each_sample(rec, scratch, opt, [&](const Frame& f, const TrajectoryPoint& p) {
+std::size_t export_kml(const Recording& rec, Simulation scratch, std::ostream& out, const ExportOptions& opt) {
+  std::string whens, coords, angles;  // KML wants them apart: three lists, kept until the end
+  const std::size_t n = for_each_sample(rec, scratch, opt, [&](const Frame& f, const TrajectoryPoint& p) {
     whens += "      <when>" + utc_time(rec, rec.timeline_s(f.serial)) + "</when>\n";
     coords += "      <gx:coord>" + num(p.longitude_deg) + ' ' + num(p.latitude_deg) + ' ' + num(p.altitude_m) + "</gx:coord>\n";
     angles += "      <gx:angles>" + num(p.heading_deg) + ' ' + num(p.pitch_deg) + ' ' + num(p.roll_deg) + "</gx:angles>\n";
@@ -123,6 +141,7 @@ void export_kml(const Recording& rec, Simulation scratch, std::ostream& out, con
       << "      <altitudeMode>absolute</altitudeMode>\n"
       << whens << coords << angles << "      <Model>\n        <Link><href>" << escape_xml(opt.model_href)
       << "</href></Link>\n      </Model>\n    </gx:Track>\n  </Placemark>\n</Document>\n</kml>\n";
+  return n;
 }
 
 }  // namespace fdm::record

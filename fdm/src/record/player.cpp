@@ -36,7 +36,7 @@ rt::PlainState between(const rt::PlainState& a, const rt::PlainState& b, double 
 }  // namespace
 
 Player::Player(std::shared_ptr<const Recording> rec, Simulation derive) : rec_(std::move(rec)), derive_(std::move(derive)) {
-  if (!rec_ || rec_->frames.empty()) throw std::invalid_argument("replay: the recording has no frames");
+  if (!rec_ || rec_->frame_count() == 0) throw std::invalid_argument("replay: the recording has no frames");
   collect_marks();
   publish();
 }
@@ -76,8 +76,8 @@ void Player::seek(double time_s) {
 void Player::step_frames(int n) {
   playing_ = false;
   const auto i = static_cast<std::ptrdiff_t>(frame_at(t_)) + n;
-  const auto last = static_cast<std::ptrdiff_t>(rec_->frames.size()) - 1;
-  seek(rec_->timeline_s(rec_->frames[static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(i, 0, last))].serial));
+  const auto last = static_cast<std::ptrdiff_t>(rec_->frame_count()) - 1;
+  seek(rec_->timeline_s(rec_->frame(static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(i, 0, last))).serial));
 }
 
 bool Player::jump_to_next_mark() {
@@ -103,24 +103,21 @@ void Player::advance(double wall_dt_s) {
 }
 
 std::size_t Player::frame_at(double t) const {
-  const auto& f = rec_->frames;
   const double steps = std::floor(std::max(0.0, t) / rec_->header.step_s + 1e-9);  // a frame's own time lands on it
-  const std::uint64_t serial = f.front().serial + static_cast<std::uint64_t>(std::min(steps, 1e18));
-  const auto it = std::upper_bound(f.begin(), f.end(), serial, [](std::uint64_t s, const Frame& fr) { return s < fr.serial; });
-  return static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, (it - f.begin()) - 1));
+  return rec_->frame_at_serial(rec_->first_serial() + static_cast<std::uint64_t>(std::min(steps, 1e18)));
 }
 
 rt::Snapshot Player::snapshot_at(double t) const {
   const std::size_t i = frame_at(t);
-  const Frame& a = rec_->frames[i];
+  const Frame a = rec_->frame(i);
   const double step_s = rec_->header.step_s;
   double u = 0.0;
-  rt::PlainState st = rec_->state(a);
-  if (i + 1 < rec_->frames.size()) {
-    const Frame& b = rec_->frames[i + 1];
+  rt::PlainState st = Recording::state(a);
+  if (i + 1 < rec_->frame_count()) {
+    const Frame b = rec_->frame(i + 1);
     const bool continuous = b.serial == a.serial + 1 && b.step == a.step + 1;  // no gap, reset or reposition
     u = std::clamp((t - rec_->timeline_s(a.serial)) / step_s, 0.0, 1.0);
-    if (continuous && u > 0.0) st = between(st, rec_->state(b), u);
+    if (continuous && u > 0.0) st = between(st, Recording::state(b), u);
     else u = 0.0;
   }
   derive_.rewind_to(rt::from_plain(st), a.step);

@@ -1,50 +1,46 @@
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
+#include <algorithm>
 #include <iterator>
 
+#include "chunk_decoder.h"
 #include "codec.h"
 #include "fdm/file_error.h"
 #include "fdm/record/crc32.h"
+#include "fdm/record/frame_store.h"
 #include "fdm/record/recording.h"
 
 namespace fdm::record {
 namespace {
 
-std::string hex(std::uint32_t v) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "0x%08x", v);
-  return buf;
-}
-
-std::uint32_t le32(std::span<const std::uint8_t> b, std::size_t at) {
-  ByteReader r(b.subspan(at, 4));
-  return r.u32();
-}
+using detail::ByteSource;
+using detail::hex;
+using detail::le32;
 
 // The header: preamble, payload, CRC. Any damage here is an error: without it nothing can be
 // interpreted. Returns the offset of the first chunk.
-std::size_t read_header(std::span<const std::uint8_t> b, const std::filesystem::path& name, RecordingHeader& h) {
+std::size_t read_header(const ByteSource& src, const std::filesystem::path& name, RecordingHeader& h) {
+  const std::uint64_t size = src.size();
+  std::vector<std::uint8_t> b;
+  src.read(0, static_cast<std::size_t>(std::min<std::uint64_t>(size, kPreambleBytes)), b);
   if (b.size() < kPreambleBytes || !std::equal(kMagic.begin(), kMagic.end(), b.begin()))
     throw FileError(name, 0, "", "a flightsim recording (it starts with the bytes \"FLTSREC\" 0x1a)",
                     b.size() < kMagic.size() ? std::to_string(b.size()) + " bytes" : "other bytes at offset 0");
-  ByteReader pre(b.subspan(8, 8));
+  ByteReader pre(std::span<const std::uint8_t>(b).subspan(8, 8));
   const std::uint16_t version = pre.u16();
   pre.u16();  // flags: none defined
   const std::uint32_t length = pre.u32();
   if (version < kOldestVersion || version > kVersion)
     throw FileError(name, 0, "", "recording format version " + std::to_string(kOldestVersion) + " to " + std::to_string(kVersion),
                     "version " + std::to_string(version));
-  if (length > kMaxHeaderBytes || b.size() - kPreambleBytes < std::size_t{length} + 4)
+  if (length > kMaxHeaderBytes || size - kPreambleBytes < std::uint64_t{length} + 4)
     throw FileError(name, 0, "", "a header of " + std::to_string(length) + " bytes and its CRC at offset 16",
-                    "a file of " + std::to_string(b.size()) + " bytes");
+                    "a file of " + std::to_string(size) + " bytes");
   const std::size_t crc_at = kPreambleBytes + length;
-  const std::uint32_t stored = le32(b, crc_at), actual = crc32(b.subspan(0, crc_at));
+  src.read(0, crc_at + 4, b);
+  const std::uint32_t stored = le32(b, crc_at), actual = crc32(std::span(b).first(crc_at));
   if (stored != actual)
     throw FileError(name, 0, "", "the header CRC-32 " + hex(stored) + " at offset " + std::to_string(crc_at),
                     hex(actual) + " (the header is damaged)");
-  ByteReader r(b.subspan(kPreambleBytes, length));
+  ByteReader r(std::span<const std::uint8_t>(b).subspan(kPreambleBytes, length));
   try {
     h = codec::get_header(r);
     if (!r.done()) throw DecodeError("the header to end after " + std::to_string(r.position()) + " bytes", std::to_string(length) + " bytes");
@@ -54,101 +50,23 @@ std::size_t read_header(std::span<const std::uint8_t> b, const std::filesystem::
   return crc_at + 4;
 }
 
-// What one chunk holds, decoded in full before anything goes into the recording, so that a
-// chunk that fails half-way adds nothing.
-struct ChunkContents {
-  std::vector<Frame> frames;
-  std::vector<double> components;
-  std::vector<rt::CommandRecord> commands;
-  std::vector<rt::EventRecord> events;
-  std::vector<rt::FaultRecord> faults;
-  std::vector<rt::MomentRecord> moments;
-  std::vector<rt::StreamRecord> log;
-  std::optional<EndRecord> end;
-};
-
-class ChunkDecoder {
- public:
-  ChunkDecoder(const Recording& rec, std::size_t component_base) : component_base_(component_base) {
-    if (!rec.frames.empty()) last_serial_ = rec.frames.back().serial;
-    have_frame_ = !rec.frames.empty();
-  }
-
-  ChunkContents decode(std::span<const std::uint8_t> payload, std::uint32_t count) {
-    ByteReader r(payload);
-    for (std::uint32_t i = 0; i < count; ++i) record(r);
-    if (!r.done()) throw DecodeError("the chunk to end after its " + std::to_string(count) + " records", std::to_string(r.remaining()) + " more bytes");
-    return std::move(out_);
-  }
-
- private:
-  void record(ByteReader& r) {
-    const std::uint8_t type = r.u8();
-    switch (static_cast<RecordType>(type)) {
-      case RecordType::Step: return step(r);
-      case RecordType::Command: return ordered(codec::get_command(r), out_.commands);
-      case RecordType::Event: return ordered(codec::get_event(r), out_.events);
-      case RecordType::Fault: return ordered(codec::get_fault(r), out_.faults);
-      case RecordType::Moment: return ordered(codec::get_moment(r), out_.moments);
-      case RecordType::End:
-        out_.end = EndRecord{r.u64(), r.u64()};
-        return;
-    }
-    throw DecodeError("a record type from 1 to 6", std::to_string(type));
-  }
-
-  // Commands, events and faults come after the step they follow.
-  template <class T>
-  void ordered(const T& rec, std::vector<T>& into) {
-    if (have_frame_ && rec.serial < last_serial_)
-      throw DecodeError("a record at step " + std::to_string(last_serial_) + " or later", "step " + std::to_string(rec.serial));
-    into.push_back(rec);
-    out_.log.emplace_back(rec);
-  }
-
-  void step(ByteReader& r) {
-    const std::uint8_t flags = r.u8();
-    if (flags & ~(codec::kSerialPresent | codec::kStepPresent | codec::kControlsPresent))
-      throw DecodeError("step flags below 8", std::to_string(flags));
-    if (!in_chunk_ && (flags & (codec::kSerialPresent | codec::kStepPresent)) != (codec::kSerialPresent | codec::kStepPresent))
-      throw DecodeError("the first step of a chunk to carry its serial and step", "flags " + std::to_string(flags));
-    Frame f;
-    f.serial = (flags & codec::kSerialPresent) ? r.u64() : serial_ + 1;
-    f.step = (flags & codec::kStepPresent) ? r.u64() : step_ + 1;
-    f.inputs = (flags & codec::kControlsPresent) ? codec::get_controls(r, controls_) : controls_;
-    if (have_frame_ && f.serial <= last_serial_)
-      throw DecodeError("a step serial above " + std::to_string(last_serial_), std::to_string(f.serial));
-    rt::PlainState s;
-    codec::get_state(r, s);
-    f.pos_ecef_m = s.pos_ecef_m;
-    f.att_ecef_wxyz = s.att_ecef_wxyz;
-    f.vel_body_mps = s.vel_body_mps;
-    f.omega_body_rps = s.omega_body_rps;
-    f.components_begin = static_cast<std::uint32_t>(component_base_ + out_.components.size());
-    f.component_count = static_cast<std::uint8_t>(s.component_count);
-    out_.components.insert(out_.components.end(), s.components.begin(), s.components.begin() + s.component_count);
-    out_.frames.push_back(f);
-    in_chunk_ = have_frame_ = true;
-    serial_ = last_serial_ = f.serial;
-    step_ = f.step;
-    controls_ = f.inputs;
-  }
-
-  std::size_t component_base_;
-  ChunkContents out_;
-  bool in_chunk_ = false, have_frame_ = false;
-  std::uint64_t serial_ = 0, step_ = 0, last_serial_ = 0;
-  Controls controls_;
-};
-
 template <class T>
 void append(std::vector<T>& to, std::vector<T>& from) {
   to.insert(to.end(), std::make_move_iterator(from.begin()), std::make_move_iterator(from.end()));
 }
 
-void merge(Recording& rec, ChunkContents& c) {
-  append(rec.frames, c.frames);
-  append(rec.components, c.components);
+// A good chunk into the recording: its frames too (in memory), or only its place in the index
+// (streamed: `store`).
+void merge(Recording& rec, detail::ChunkContents& c, FrameStore* store, FrameStore::Chunk where) {
+  if (!store) {
+    append(rec.frames, c.frames);
+  } else if (!c.frames.empty()) {
+    where.frames = static_cast<std::uint32_t>(c.frames.size());
+    where.first_frame = store->frame_count();
+    where.first_serial = c.frames.front().serial;
+    where.last_serial = c.frames.back().serial;
+    store->add(where);
+  }
   append(rec.commands, c.commands);
   append(rec.events, c.events);
   append(rec.faults, c.faults);
@@ -157,55 +75,66 @@ void merge(Recording& rec, ChunkContents& c) {
   if (c.end) rec.end = c.end;
 }
 
+// Every chunk after the header, in file order: checked, decoded and merged, or skipped with a
+// warning that names its offset.
 class ChunkScanner {
  public:
-  ChunkScanner(std::span<const std::uint8_t> b, const std::filesystem::path& name, Recording& rec)
-      : b_(b), name_(name), rec_(rec) {}
+  ChunkScanner(const ByteSource& src, const std::filesystem::path& name, Recording& rec, FrameStore* store)
+      : src_(src), size_(src.size()), name_(name), rec_(rec), store_(store) {}
 
-  void run(std::size_t pos) {
-    while (pos < b_.size()) pos = chunk_at(pos);
+  void run(std::uint64_t pos) {
+    while (pos < size_) pos = chunk_at(pos);
   }
 
  private:
-  void warn(std::size_t at, const std::string& what) {
+  void warn(std::uint64_t at, const std::string& what) {
     rec_.warnings.push_back(name_.string() + ": offset " + std::to_string(at) + ": " + what);
   }
 
-  // The next offset that holds the chunk tag, after `pos`; the file size if none.
-  std::size_t resync(std::size_t pos) const {
-    for (std::size_t p = pos + 1; p + 4 <= b_.size(); ++p)
-      if (le32(b_, p) == kChunkTag) return p;
-    return b_.size();
+  // The next offset that holds the chunk tag, after `pos`; the file size if none. Read in blocks
+  // that overlap by three bytes, so that a tag across two blocks is found.
+  std::uint64_t resync(std::uint64_t pos) {
+    constexpr std::size_t kBlock = 1 << 16;
+    for (std::uint64_t from = pos + 1; from + 4 <= size_; from += kBlock - 3) {
+      const auto n = static_cast<std::size_t>(std::min<std::uint64_t>(kBlock, size_ - from));
+      src_.read(from, n, block_);
+      for (std::size_t p = 0; p + 4 <= n; ++p)
+        if (le32(block_, p) == kChunkTag) return from + p;
+    }
+    return size_;
   }
 
-  std::size_t skip_damaged(std::size_t pos, const std::string& what) {
+  std::uint64_t skip_damaged(std::uint64_t pos, const std::string& what) {
     ++rec_.bad_chunks;
-    const std::size_t next = resync(pos);
+    const std::uint64_t next = resync(pos);
     warn(pos, what + "; skipped " + std::to_string(next - pos) + " bytes");
     return next;
   }
 
-  std::size_t chunk_at(std::size_t pos) {
-    const std::size_t left = b_.size() - pos;
+  std::uint64_t chunk_at(std::uint64_t pos) {
+    const std::uint64_t left = size_ - pos;
     if (left < kChunkHeaderBytes) return truncated(pos, "inside a chunk header");
-    ByteReader h(b_.subspan(pos, kChunkHeaderBytes));
+    src_.read(pos, kChunkHeaderBytes, header_);
+    ByteReader h(header_);
     const std::uint32_t tag = h.u32(), length = h.u32();
     h.u64();  // first serial: for seeking without decoding
     const std::uint32_t count = h.u32(), stored = h.u32();
     if (tag != kChunkTag) return skip_damaged(pos, "no chunk tag (\"CHNK\")");
     if (length > kMaxChunkPayload) return skip_damaged(pos, "a chunk length of " + std::to_string(length) + " bytes (damaged)");
     if (left - kChunkHeaderBytes < length) {
-      const std::size_t next = resync(pos);
-      if (next < b_.size()) return skip_damaged(pos, "a chunk that overruns the next one (damaged length)");
+      const std::uint64_t next = resync(pos);
+      if (next < size_) return skip_damaged(pos, "a chunk that overruns the next one (damaged length)");
       return truncated(pos, "inside a chunk (" + std::to_string(left - kChunkHeaderBytes) + " of its " +
                                 std::to_string(length) + " bytes, or its length is damaged)");
     }
-    const auto payload = b_.subspan(pos + kChunkHeaderBytes, length);
-    const std::uint32_t actual = crc32(payload, crc32(b_.subspan(pos, kChunkHeaderBytes - 4)));
+    src_.read(pos + kChunkHeaderBytes, length, payload_);
+    const std::uint32_t actual = crc32(payload_, crc32(std::span(header_).first(kChunkHeaderBytes - 4)));
     if (actual != stored) return skip_damaged(pos, "bad CRC-32 in a chunk (stored " + hex(stored) + ", computed " + hex(actual) + ")");
     try {
-      ChunkContents c = ChunkDecoder(rec_, rec_.components.size()).decode(payload, count);
-      merge(rec_, c);
+      const detail::ChunkContext before = context_;
+      detail::ChunkContents c = detail::decode_chunk(payload_, count, before);
+      if (!c.frames.empty()) context_ = {true, c.frames.back().serial};
+      merge(rec_, c, store_, {pos, length, count, stored, 0, 0, 0, 0, before.have_frame, before.last_serial});
       ++rec_.chunks;
     } catch (const DecodeError& e) {
       ++rec_.bad_chunks;
@@ -214,58 +143,86 @@ class ChunkScanner {
     return pos + kChunkHeaderBytes + length;
   }
 
-  std::size_t truncated(std::size_t pos, const std::string& where) {
+  std::uint64_t truncated(std::uint64_t pos, const std::string& where) {
     rec_.truncated = true;
     warn(pos, "the file ends " + where + ": played up to the last whole chunk");
-    return b_.size();
+    return size_;
   }
 
-  std::span<const std::uint8_t> b_;
+  const ByteSource& src_;
+  const std::uint64_t size_;
   const std::filesystem::path& name_;
   Recording& rec_;
+  FrameStore* store_;
+  detail::ChunkContext context_;  // after the last good chunk
+  std::vector<std::uint8_t> header_, payload_, block_;
 };
+
+// The header, then every chunk; `store` (streamed) takes the index of the frames.
+Recording scan(const ByteSource& src, const std::filesystem::path& name, FrameStore* store) {
+  Recording rec;
+  rec.file = name;
+  rec.file_bytes = src.size();
+  const std::size_t first_chunk = read_header(src, name, rec.header);
+  ChunkScanner(src, name, rec, store).run(first_chunk);
+  if (!rec.end && !rec.truncated)
+    rec.warnings.push_back(name.string() + ": no end record: the recorder did not close the file (killed?)");
+  return rec;
+}
+
+Recording streamed(std::unique_ptr<ByteSource> src, const std::filesystem::path& name) {
+  const ByteSource& bytes = *src;
+  auto store = std::make_shared<FrameStore>(std::move(src), name);
+  Recording rec = scan(bytes, name, store.get());
+  if (store->frame_count() > 0) rec.store = std::move(store);
+  return rec;
+}
 
 }  // namespace
 
-rt::PlainState Recording::state(const Frame& f) const {
+rt::PlainState Recording::state(const Frame& f) {
   rt::PlainState s;
   s.pos_ecef_m = f.pos_ecef_m;
   s.att_ecef_wxyz = f.att_ecef_wxyz;
   s.vel_body_mps = f.vel_body_mps;
   s.omega_body_rps = f.omega_body_rps;
   s.component_count = f.component_count;
-  for (std::size_t i = 0; i < f.component_count; ++i) s.components[i] = components[f.components_begin + i];
+  std::copy_n(f.components.begin(), f.component_count, s.components.begin());
   return s;
 }
 
+std::size_t Recording::frame_count() const { return store ? store->frame_count() : frames.size(); }
+
+Frame Recording::frame(std::size_t i) const { return store ? store->frame(i) : frames[i]; }
+
+std::size_t Recording::frame_at_serial(std::uint64_t serial) const {
+  if (store) return store->frame_at_serial(serial);
+  const auto it = std::upper_bound(frames.begin(), frames.end(), serial, [](std::uint64_t s, const Frame& f) { return s < f.serial; });
+  return static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, (it - frames.begin()) - 1));
+}
+
+std::uint64_t Recording::first_serial() const { return store ? store->first_serial() : frames.front().serial; }
+std::uint64_t Recording::last_serial() const { return store ? store->last_serial() : frames.back().serial; }
+
 double Recording::timeline_s(std::uint64_t serial) const {
-  if (frames.empty()) return 0.0;
-  return static_cast<double>(serial - frames.front().serial) * header.step_s;
+  if (frame_count() == 0) return 0.0;
+  return static_cast<double>(serial - first_serial()) * header.step_s;
 }
 
-double Recording::duration_s() const { return frames.empty() ? 0.0 : timeline_s(frames.back().serial); }
+double Recording::duration_s() const { return frame_count() == 0 ? 0.0 : timeline_s(last_serial()); }
 
-bool Recording::contiguous() const {
-  return frames.empty() || frames.back().serial - frames.front().serial + 1 == frames.size();
-}
+bool Recording::contiguous() const { return frame_count() == 0 || last_serial() - first_serial() + 1 == frame_count(); }
 
 Recording parse_recording(std::span<const std::uint8_t> bytes, const std::filesystem::path& name) {
-  Recording rec;
-  rec.file = name;
-  rec.file_bytes = bytes.size();
-  const std::size_t first_chunk = read_header(bytes, name, rec.header);
-  ChunkScanner(bytes, name, rec).run(first_chunk);
-  if (!rec.end && !rec.truncated)
-    rec.warnings.push_back(name.string() + ": no end record: the recorder did not close the file (killed?)");
-  return rec;
+  return scan(*detail::span_source(bytes), name, nullptr);
 }
 
-Recording read_recording(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw FileError(file, 0, "", "a readable recording", std::strerror(errno));
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw FileError(file, 0, "", "a readable recording", "a read error");
-  return parse_recording(bytes, file);
+Recording read_recording(const std::filesystem::path& file) { return scan(*detail::file_source(file), file, nullptr); }
+
+Recording open_recording(const std::filesystem::path& file) { return streamed(detail::file_source(file), file); }
+
+Recording index_recording(std::span<const std::uint8_t> bytes, const std::filesystem::path& name) {
+  return streamed(detail::owned_source({bytes.begin(), bytes.end()}), name);
 }
 
 }  // namespace fdm::record

@@ -12,7 +12,7 @@ bool same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 // The first field of the frame that differs from the simulation, bit for bit.
 std::optional<Divergence> compare(const Recording& rec, const Frame& f, const Simulation& sim) {
-  const rt::PlainState want = rec.state(f), got = rt::to_plain(sim.state());
+  const rt::PlainState want = Recording::state(f), got = rt::to_plain(sim.state());
   Divergence d;
   d.serial = f.serial;
   d.time_s = static_cast<double>(f.step) * rec.header.step_s;
@@ -139,21 +139,22 @@ class Replayer {
   bool restore_pending_ = false;
 };
 
-// Runs the recording from its start up to frame `last`, calling `at_frame(i)` at each frame
+// Runs the recording from its start up to frame `last`, calling `at_frame(i, frame)` at each frame
 // (false stops the walk). Returns why it stopped early, or empty.
 template <class AtFrame>
 std::string walk(const Recording& rec, Replayer& replay, std::size_t last, AtFrame&& at_frame) {
   std::string incomplete;
-  if (rec.frames.empty()) return "the recording has no frames";
-  if (!replay.start(rec.frames.front().serial, incomplete)) return incomplete;
-  for (std::size_t i = 0; i <= last && i < rec.frames.size(); ++i) {
-    const Frame& f = rec.frames[i];
+  if (rec.frame_count() == 0) return "the recording has no frames";
+  if (!replay.start(rec.first_serial(), incomplete)) return incomplete;
+  std::uint64_t prev = 0;
+  for (std::size_t i = 0; i <= last && i < rec.frame_count(); ++i) {
+    const Frame f = rec.frame(i);
     if (i > 0) {
-      const std::uint64_t prev = rec.frames[i - 1].serial;
       if (f.serial != prev + 1) return "steps " + std::to_string(prev + 1) + " to " + std::to_string(f.serial - 1) + " are missing";
       if (!replay.apply_log(prev, incomplete) || !replay.step(f, incomplete)) return incomplete;
     }
-    if (!at_frame(i)) break;
+    if (!at_frame(i, f)) break;
+    prev = f.serial;
   }
   return {};
 }
@@ -163,11 +164,12 @@ std::string walk(const Recording& rec, Replayer& replay, std::size_t last, AtFra
 ResimulationResult resimulate(const Recording& rec, Simulation sim, const std::function<void(double)>& progress) {
   ResimulationResult out;
   Replayer replay(rec, sim);
-  out.incomplete = walk(rec, replay, rec.frames.size(), [&](std::size_t i) {
-    out.divergence = compare(rec, rec.frames[i], sim);
+  const std::size_t frames = rec.frame_count();
+  out.incomplete = walk(rec, replay, frames, [&](std::size_t i, const Frame& f) {
+    out.divergence = compare(rec, f, sim);
     if (out.divergence) return false;
     ++out.frames_checked;
-    if (progress && i % 4096 == 0) progress(static_cast<double>(i) / static_cast<double>(rec.frames.size()));
+    if (progress && i % 4096 == 0) progress(static_cast<double>(i) / static_cast<double>(frames));
     return true;
   });
   if (progress && out.identical()) progress(1.0);
@@ -176,13 +178,13 @@ ResimulationResult resimulate(const Recording& rec, Simulation sim, const std::f
 
 MomentAt moment_at(const Recording& rec, Simulation sim, std::size_t frame) {
   MomentAt out;
-  if (frame >= rec.frames.size()) {
-    out.error = "frame " + std::to_string(frame) + " is beyond the recording's " + std::to_string(rec.frames.size()) + " frames";
+  if (frame >= rec.frame_count()) {
+    out.error = "frame " + std::to_string(frame) + " is beyond the recording's " + std::to_string(rec.frame_count()) + " frames";
     return out;
   }
   Replayer replay(rec, sim);
   bool reached = false;
-  out.error = walk(rec, replay, frame, [&](std::size_t i) { return !(reached = i == frame); });
+  out.error = walk(rec, replay, frame, [&](std::size_t i, const Frame&) { return !(reached = i == frame); });
   if (!out.error.empty()) return out;
   if (!reached) {
     out.error = "frame " + std::to_string(frame) + " could not be reached";

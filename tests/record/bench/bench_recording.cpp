@@ -1,11 +1,16 @@
 // Recording costs (docs/recording.md): the hand-off on the FDM thread against a C172 step, the
-// encoder's throughput and bytes per frame, reading a one-hour recording, and seeking in it.
+// encoder's throughput and bytes per frame, reading a one-hour recording, and seeking in it (in
+// memory, and streamed from its file as the player opens it now).
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <random>
 
 #include "fdm/record/format.h"
+#include "fdm/record/frame_store.h"
 #include "fdm/record/player.h"
 #include "fdm/record/recording.h"
 #include "fdm/record/session.h"
@@ -151,11 +156,53 @@ void BM_SeekInOneHour(benchmark::State& state) {
   for (auto _ : state) p.seek(t(gen));
 }
 
+// The hour as a file in the temporary folder (removed at exit).
+const std::filesystem::path& one_hour_file() {
+  static const struct File {
+    std::filesystem::path path = std::filesystem::temp_directory_path() / ("flightsim-bench-hour-" + std::to_string(::getpid()) + ".flrec");
+    File() {
+      std::ofstream o(path, std::ios::binary);
+      o.write(reinterpret_cast<const char*>(one_hour().data()), static_cast<std::streamsize>(one_hour().size()));
+    }
+    ~File() { std::filesystem::remove(path); }
+  } file;
+  return file.path;
+}
+
+// open_recording: the one scan of the file (every chunk read, CRC-checked and decoded) that
+// builds the index; only the index and the sparse records stay.
+void BM_OpenOneHour(benchmark::State& state) {
+  const auto& file = one_hour_file();
+  std::size_t chunks = 0;
+  for (auto _ : state) {
+    auto r = fdm::record::open_recording(file);
+    chunks = r.store->chunk_count();
+    benchmark::DoNotOptimize(r.store.get());
+  }
+  state.counters["chunks"] = static_cast<double>(chunks);
+  state.counters["index_kB"] = static_cast<double>(chunks * sizeof(fdm::record::FrameStore::Chunk)) / 1e3;
+}
+
+// A seek anywhere in the streamed hour: the chunk found in the index, read from the file and
+// decoded (a random seek almost always misses the cache), then the interpolation and air data.
+void BM_SeekInOneHourStreamed(benchmark::State& state) {
+  auto rec = std::make_shared<const fdm::record::Recording>(fdm::record::open_recording(one_hour_file()));
+  fdm::record::Player p(rec, c172());
+  std::mt19937 gen(1);
+  std::uniform_real_distribution<double> t(0.0, p.duration_s());
+  const std::uint64_t decodes = rec->store->decodes();
+  for (auto _ : state) p.seek(t(gen));
+  state.counters["chunk_decodes_per_seek"] =
+      static_cast<double>(rec->store->decodes() - decodes) / static_cast<double>(state.iterations());
+}
+
 BENCHMARK(BM_C172Step);
 BENCHMARK(BM_RecordHandOff);
 BENCHMARK(BM_RecordHandOffConstructing);
 BENCHMARK(BM_EncodeFrames)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReadOneHour)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_SeekInOneHour)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OpenOneHour)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_SeekInOneHourStreamed)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
