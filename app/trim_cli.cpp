@@ -1,7 +1,9 @@
 #include "trim_cli.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "cli_support.h"
@@ -83,9 +85,14 @@ double flap_input(const fdm::Vehicle& v, double flaps_deg) {
   if (flaps_deg == 0.0) return 0.0;
   const double travel_deg = v.flap_travel_rad() / fdm::units::deg_rad;
   if (!(travel_deg > 0.0)) throw UsageError{"trim: --flaps-deg: " + v.name() + " has no flaps"};
-  if (!(flaps_deg >= 0.0 && flaps_deg <= travel_deg))
-    throw UsageError{"trim: --flaps-deg must be within 0.." + std::to_string(travel_deg) + " for " + v.name()};
-  return flaps_deg / travel_deg;
+  // The travel went through radians: 30 deg comes back as 30 deg plus or minus an ulp or two.
+  const double slack_deg = 1e-9 * travel_deg;
+  if (!(flaps_deg >= 0.0 && flaps_deg <= travel_deg + slack_deg)) {
+    std::ostringstream o;
+    o << "trim: --flaps-deg must be within 0.." << travel_deg << " for " << v.name();
+    throw UsageError{o.str()};
+  }
+  return std::min(flaps_deg / travel_deg, 1.0);
 }
 
 void print_result(const fdm::TrimResult& t, const fdm::Vehicle& v, const fdm::Environment& env,
@@ -108,6 +115,10 @@ void print_result(const fdm::TrimResult& t, const fdm::Vehicle& v, const fdm::En
       << "pitch_input=" << t.controls.pitch << "\n"
       << "roll_input=" << t.controls.roll << "\n"
       << "yaw_input=" << t.controls.yaw << "\n"
+      << "elevator_deg=" << t.deflections.elevator_rad * deg << "\n"
+      << "aileron_deg=" << t.deflections.aileron_rad() * deg << "\n"
+      << "rudder_deg=" << t.deflections.rudder_rad * deg << "\n"
+      << "flaps_deg=" << t.deflections.flap_rad * deg << "\n"
       << "engine_rpm=" << d.engine_rpm << "\n"
       << "engine_power_w=" << d.engine_power_W << "\n"
       << "fuel_flow_kgps=" << d.fuel_flow_kg_s << "\n"

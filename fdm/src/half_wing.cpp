@@ -15,6 +15,11 @@ double HalfWing::aileron_deflection_rad(const Controls& controls) const {
   return d_.aileron_lift.deflection_rad(d_.side == WingSide::Left ? controls.roll : -controls.roll);
 }
 
+void HalfWing::add_deflections(const Controls& positions, SurfaceDeflections& d) const {
+  (d_.side == WingSide::Left ? d.aileron_left_rad : d.aileron_right_rad) = aileron_deflection_rad(positions);
+  d.flap_rad = std::max(d.flap_rad, positions.flaps * d_.max_flap_rad);
+}
+
 Coefficients HalfWing::coefficients(const AeroAngles& local, const Controls& controls, GroundEffectFactors ge) const {
   Coefficients k = d_.tables(local);
   const double flap = controls.flaps * d_.max_flap_rad;

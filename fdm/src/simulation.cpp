@@ -89,7 +89,9 @@ RigidBodyDerivative vehicle_derivative(const Vehicle& vehicle, const Environment
 RigidBodyDerivative vehicle_derivative(const Vehicle& vehicle, const MassProperties& mass, const Environment& env,
                                        const RigidBodyState& s, const Controls& controls,
                                        std::span<const double> discrete) {
-  const FlightConditions c = flight_conditions(s, env, controls);
+  // The components read the surfaces where the flight controls have put them (the pilot's
+  // inputs through the gearing, or the actuators' positions among the discrete states).
+  const FlightConditions c = flight_conditions(s, env, vehicle.surface_positions(controls, discrete));
   if (vehicle.continuous_state_count() == 0 && vehicle.discrete_state_count() == 0)  // no component state
     return rigid_body_derivative(s, c.T_ecef_from_body, mass, vehicle.forces(c), env.earth);
   ComponentStates components_dot;
@@ -146,6 +148,7 @@ void Simulation::burn_fuel(const FlightConditions& c, double dt_s) {
 void Simulation::step(const Controls& pilot) {
   const double h = step_s_;
   controls_ = pilot;
+  vehicle_->actuate(pilot, discrete_, h);  // the actuators move once per step, before RK4
   const Controls controls = fed(pilot);
   const RigidBodyDerivative k1 = derivative(state_, controls);                      // (2.33)
   const RigidBodyDerivative k2 = derivative(advance(state_, k1, 0.5 * h), controls);  // (2.34)
@@ -156,7 +159,7 @@ void Simulation::step(const Controls& pilot) {
   ++step_count_;
   // Stateful subsystems advance once per step, outside the derivative (and never inside RK4).
   if (discrete_.empty() && fuel_kg_.empty()) return;
-  const FlightConditions after = conditions(controls);  // once, for both
+  const FlightConditions after = flight_conditions(state_, env_, vehicle_->surface_positions(controls, discrete_));
   if (!discrete_.empty()) vehicle_->update(after, state_.components, discrete_, h);
   burn_fuel(after, h);
 }

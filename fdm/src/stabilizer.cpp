@@ -25,6 +25,15 @@ Coefficients Stabilizer::coefficients(const AeroAngles& local, double wing_alpha
   return k;
 }
 
+void Stabilizer::add_deflections(const Controls& positions, SurfaceDeflections& d) const {
+  if (d_.kind == StabilizerKind::Horizontal) {
+    d.elevator_rad = d_.elevator.deflection_rad(-positions.pitch);  // stick back: trailing edge up
+    d.pitch_trim_rad = d_.trim.deflection_rad(-positions.pitch_trim);
+  } else {
+    d.rudder_rad = d_.rudder.deflection_rad(-positions.yaw);  // right pedal: trailing edge right
+  }
+}
+
 ForcesMoments Stabilizer::compute(const FlightConditions& c) const {
   const LocalFlow flow = local_flow(c, d_.aerodynamic_centre_body_m);
   const Coefficients k = coefficients(flow.angles, c.angles().alpha_rad, c.controls);

@@ -164,7 +164,7 @@ class TrimProblem : public Unknowns {
     Eigen::VectorXd r(size());
     r.head<3>() = d.vel_body_dot;
     r.segment<3>(3) = d.omega_body_dot;
-    const FlightConditions fc = flight_conditions(s, env_, c);
+    const FlightConditions fc = flight_conditions(s, env_, vehicle_.surface_positions(c, start_.discrete));
     ComponentStates unused_dot;
     r[6] = vehicle_.forces(fc, s.components, start_.discrete, unused_dot).force_body_N.y() / vehicle_.mass().mass_kg;
     int k = 7;
@@ -345,7 +345,9 @@ TrimResult result_of(const Problem& problem, const Solution& s, const Vehicle& v
   result.angles = result.initial.airspeed_angles;
   result.attitude = result.initial.attitude;
   RigidBodyState state = initial_state(result.initial, env);
-  const FlightConditions fc = flight_conditions(state, env, result.controls);
+  const Controls surfaces = vehicle.flight_controls().commanded(result.controls);  // at rest: at their commands
+  const FlightConditions fc = flight_conditions(state, env, surfaces);
+  result.deflections = vehicle.surface_deflections(surfaces);
   result.climb_mps = -fc.vel_ned_mps.z();
   result.readings = vehicle.read(fc, result.initial.component_states, vehicle.component_start(true).discrete);
   result.max_residual = finite(s.r) ? s.r.cwiseAbs().maxCoeff() : INFINITY;

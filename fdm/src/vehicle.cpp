@@ -18,7 +18,7 @@ std::vector<double> initial_contents(const std::vector<FuelTank>& tanks) {
 
 Vehicle::Vehicle(std::string name, std::vector<MassElement> mass_elements,
                  std::vector<std::unique_ptr<ForceModel>> force_models, Limits limits, std::vector<FuelTank> tanks,
-                 std::vector<Station> stations, LoadLimits load_limits)
+                 std::vector<Station> stations, LoadLimits load_limits, FlightControls flight_controls)
     : name_(std::move(name)),
       mass_elements_(std::move(mass_elements)),
       tanks_(std::move(tanks)),
@@ -27,7 +27,8 @@ Vehicle::Vehicle(std::string name, std::vector<MassElement> mass_elements,
       dry_(sums_of(mass_elements_, stations_)),
       mass_(mass_with_fuel(initial_contents(tanks_))),
       force_models_(std::make_move_iterator(force_models.begin()), std::make_move_iterator(force_models.end())),
-      limits_(limits) {
+      limits_(limits),
+      flight_controls_(std::move(flight_controls)) {
   // Physical with the tanks empty and as loaded (mass_with_fuel does not check, for speed).
   (void)dry_.properties();
   (void)MassProperties::from_sums(mass_.mass_kg, mass_.first_moment_kgm, mass_.inertia_kgm2);
@@ -36,6 +37,8 @@ Vehicle::Vehicle(std::string name, std::vector<MassElement> mass_elements,
     continuous_count_ += m->continuous_state_count();
     discrete_count_ += m->discrete_state_count();
   }
+  actuator_offset_ = discrete_count_;
+  discrete_count_ += flight_controls_.state_count();
   if (continuous_count_ > static_cast<std::size_t>(kMaxComponentStates))
     throw std::invalid_argument("the vehicle's components have more than " + std::to_string(kMaxComponentStates) +
                                 " continuous states");
@@ -108,6 +111,16 @@ void Vehicle::update(const FlightConditions& c, const ComponentStates& x, std::s
     force_models_[i]->update(c, xs.subspan(s.continuous_offset, s.continuous_count),
                              d.subspan(s.discrete_offset, s.discrete_count), dt_s);
   }
+}
+
+void Vehicle::actuate(const Controls& pilot, std::span<double> discrete, double dt_s) const {
+  if (discrete.size() > actuator_offset_) flight_controls_.advance(pilot, discrete.subspan(actuator_offset_), dt_s);
+}
+
+SurfaceDeflections Vehicle::surface_deflections(const Controls& positions) const {
+  SurfaceDeflections d;
+  for (const auto& m : force_models_) m->add_deflections(positions, d);
+  return d;
 }
 
 double Vehicle::flap_travel_rad() const {

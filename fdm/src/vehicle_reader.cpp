@@ -6,6 +6,7 @@
 
 #include "component_readers.h"
 #include "fdm/constant_coefficient_body.h"
+#include "flight_controls_reader.h"
 #include "xml_document.h"
 
 namespace fdm {
@@ -118,7 +119,8 @@ Limits read_limits(const XmlDocument& doc, const XmlElement& e) {
 
 std::shared_ptr<const Vehicle> read_vehicle(const XmlDocument& doc) {
   const XmlElement& root = doc.root("vehicle");
-  doc.allow_only(root, {"description", "mass_properties", "aerodynamics", "landing_gear", "propulsion", "rotors", "limits"});
+  doc.allow_only(root, {"description", "mass_properties", "aerodynamics", "landing_gear", "propulsion", "rotors", "limits",
+                        "flight_controls"});
   const std::string name = doc.attribute(root, "name");
 
   const XmlElement& mp = doc.child(root, "mass_properties");
@@ -151,10 +153,12 @@ std::shared_ptr<const Vehicle> read_vehicle(const XmlDocument& doc) {
   if (const XmlElement* rotors = doc.optional_child(root, "rotors")) models.push_back(read_rotor_system(doc, *rotors));
   const XmlElement* limits = doc.optional_child(root, "limits");
   const Limits l = limits ? read_limits(doc, *limits) : Limits{};
+  const XmlElement* fcs = doc.optional_child(root, "flight_controls");
+  FlightControls flight_controls = fcs ? read_flight_controls(doc, *fcs) : FlightControls{};
   std::shared_ptr<const Vehicle> vehicle;
   try {
     vehicle = std::make_shared<const Vehicle>(name, std::move(elements), std::move(models), l, std::move(tanks),
-                                              std::move(stations), std::move(load_limits));
+                                              std::move(stations), std::move(load_limits), std::move(flight_controls));
   } catch (const std::invalid_argument& err) {
     doc.fail(mp, "a physical mass distribution", err.what());
   }

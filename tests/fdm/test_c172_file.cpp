@@ -95,7 +95,9 @@ TEST(C172File, StaticFullThrottleRpmOnTheGround) {
   c.throttle = 0.1;
   c.starter = true;
   int steps = 0;
-  const std::size_t engine_state = sim.vehicle().discrete_state_count() - 1;  // the engine is the last component
+  // The engine is the last component; the flight controls' actuator states follow the components'.
+  const std::size_t engine_state =
+      sim.vehicle().discrete_state_count() - sim.vehicle().flight_controls().state_count() - 1;
   while (sim.discrete_states()[engine_state] == 0.0 && steps < 5000) {
     sim.step(c);
     ++steps;

@@ -690,6 +690,44 @@
       </propeller>
     </engine_propeller>
   </propulsion>
+  <!-- From the cockpit to the surfaces (docs/file-formats.md, <flight_controls>). Positions are fractions
+       of each surface's travel above (elevator 28 up / 23 down, ailerons 20 up / 15 down, rudder 16 each
+       way, flaps 30). -->
+  <flight_controls>
+    <!-- The 172P's elevator, ailerons and rudder are moved by cables and push-pull tubes (POH section 7):
+         no actuator, and the surface travel is proportional to the yoke and pedal travel, as JSBSim's
+         c172p has it (its elevator, aileron and rudder scale components are linear). -->
+    <channel input="pitch">
+      <gearing>
+        <table x="input">
+          -1 -1
+           1  1
+        </table>
+      </gearing>
+    </channel>
+    <channel input="roll">
+      <gearing>
+        <table x="input">
+          -1 -1
+           1  1
+        </table>
+      </gearing>
+    </channel>
+    <channel input="yaw">
+      <gearing>
+        <table x="input">
+          -1 -1
+           1  1
+        </table>
+      </gearing>
+    </channel>
+    <!-- The flaps are driven by an electric motor at one speed (POH section 7: the lever selects the
+         position; stops at 10 and 20 deg). estimate: 0 to 30 deg in 9 s (3.3 deg/s) for the motor's screw jack.
+         Neither the POH nor the reference data gives the time; replace it when a measured one is at hand. -->
+    <channel input="flaps">
+      <full_travel_time unit="s">9</full_travel_time>
+    </channel>
+  </flight_controls>
   <!-- published figures, Cessna 172P POH (normal category): +3.8 / -1.52 g, V_NE 158 KIAS -->
   <limits>
     <max_load_factor>3.8</max_load_factor>

@@ -35,6 +35,15 @@ struct ComponentReadings {
   int wheels_on_ground = 0;           // landing-gear legs in contact
 };
 
+/// The control surfaces' deflections [rad], positive trailing edge down (elevator, ailerons,
+/// flaps, trim tab) or left (rudder), for people: the trim's report, the panel, the scene.
+struct SurfaceDeflections {
+  double elevator_rad = 0.0, pitch_trim_rad = 0.0, rudder_rad = 0.0, flap_rad = 0.0;
+  double aileron_left_rad = 0.0, aileron_right_rad = 0.0;
+  /// The ailerons' half difference: positive rolls to the right (left aileron down).
+  double aileron_rad() const { return 0.5 * (aileron_left_rad - aileron_right_rad); }
+};
+
 class ForceModel {
  public:
   virtual ~ForceModel() = default;
@@ -66,6 +75,8 @@ class ForceModel {
                       std::span<double> /*discrete*/, double /*dt_s*/) const {}
   /// The flap deflection at Controls::flaps = 1, for a component that has flaps (else 0).
   virtual double flap_travel_rad() const { return 0.0; }
+  /// Writes the deflections of the control surfaces this component has at these positions.
+  virtual void add_deflections(const Controls& /*positions*/, SurfaceDeflections& /*d*/) const {}
   /// For a piston engine: the mixture lever setting of its best power at this air density.
   virtual std::optional<double> best_power_mixture(double /*density_kg_m3*/) const { return std::nullopt; }
   /// Adds what the component shows on the panel at this state (engine speed, power, ...).

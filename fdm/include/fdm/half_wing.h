@@ -58,6 +58,7 @@ class HalfWing final : public ForceModel {
   explicit HalfWing(HalfWingData d);  // throws std::invalid_argument for a negative area or chord
   ForcesMoments compute(const FlightConditions& c) const override;
   double flap_travel_rad() const override { return d_.max_flap_rad; }
+  void add_deflections(const Controls& positions, SurfaceDeflections& d) const override;
 
   /// This half's aileron deflection [rad], positive trailing edge down.
   double aileron_deflection_rad(const Controls& controls) const;

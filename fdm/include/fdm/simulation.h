@@ -89,9 +89,14 @@ class Simulation {
   /// Fuel freeze: the tanks keep their contents (a long test at constant weight).
   void set_fuel_frozen(bool frozen) { fuel_frozen_ = frozen; }
   bool fuel_frozen() const { return fuel_frozen_; }
-  FlightConditions conditions() const { return flight_conditions(state_, env_, controls_); }
+  /// The control surfaces' positions now (the Controls the components read): the last step's
+  /// inputs through the flight controls, with the actuators where they are.
+  Controls surfaces() const { return vehicle_->surface_positions(controls_, discrete_); }
+  FlightConditions conditions() const { return flight_conditions(state_, env_, surfaces()); }
   /// The same with other inputs (a trimmed state before its first step, say).
-  FlightConditions conditions(const Controls& controls) const { return flight_conditions(state_, env_, controls); }
+  FlightConditions conditions(const Controls& controls) const {
+    return flight_conditions(state_, env_, vehicle_->surface_positions(controls, discrete_));
+  }
   const Environment& environment() const { return env_; }
   const Vehicle& vehicle() const { return *vehicle_; }
 

@@ -46,6 +46,7 @@ class Stabilizer final : public ForceModel {
  public:
   explicit Stabilizer(StabilizerData d);  // throws std::invalid_argument for a negative area
   ForcesMoments compute(const FlightConditions& c) const override;
+  void add_deflections(const Controls& positions, SurfaceDeflections& d) const override;
 
   /// alpha_h of (2.61) from the local angle of attack and the wing's.
   double tail_alpha_rad(double local_alpha_rad, double wing_alpha_rad) const;

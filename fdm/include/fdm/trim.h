@@ -57,6 +57,7 @@ struct TrimResult {
   AeroAngles angles;
   EulerAngles attitude;
   ComponentReadings readings;   // what the components show at the trimmed state (rotor power, ...)
+  SurfaceDeflections deflections;  // the control surfaces, through the vehicle's flight controls
   double max_residual = 0.0;    // largest equation residual, m/s^2 or rad/s^2 (scaled, see trim.cpp)
   int iterations = 0;
 };

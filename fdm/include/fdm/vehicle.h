@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "fdm/flight_controls.h"
 #include "fdm/force_model.h"
 #include "fdm/loading.h"
 #include "fdm/mass.h"
@@ -32,7 +33,8 @@ class Vehicle {
  public:
   Vehicle(std::string name, std::vector<MassElement> mass_elements,
           std::vector<std::unique_ptr<ForceModel>> force_models, Limits limits = {},
-          std::vector<FuelTank> tanks = {}, std::vector<Station> stations = {}, LoadLimits load_limits = {});
+          std::vector<FuelTank> tanks = {}, std::vector<Station> stations = {}, LoadLimits load_limits = {},
+          FlightControls flight_controls = {});
 
   const std::string& name() const { return name_; }
   /// With the tanks at their initial contents.
@@ -64,6 +66,18 @@ class Vehicle {
   void update(const FlightConditions& c, const ComponentStates& continuous, std::span<double> discrete,
               double dt_s) const;
 
+  /// The path from the pilot's inputs to the surfaces (gearing and actuators).
+  const FlightControls& flight_controls() const { return flight_controls_; }
+  /// The surfaces' positions (the Controls the components read) for the pilot's inputs and the
+  /// discrete states: the actuated ones where their actuators are. Pure.
+  Controls surface_positions(const Controls& pilot, std::span<const double> discrete) const {
+    return flight_controls_.positions(pilot, actuator_states(discrete));
+  }
+  /// Once per step, before RK4: the actuators move toward the pilot's inputs.
+  void actuate(const Controls& pilot, std::span<double> discrete, double dt_s) const;
+  /// The control surfaces' deflections at these positions (ForceModel::add_deflections).
+  SurfaceDeflections surface_deflections(const Controls& positions) const;
+
   /// The flaps' full travel (the largest of the components'), 0 without flaps: the deflection at
   /// Controls::flaps = 1.
   double flap_travel_rad() const;
@@ -73,7 +87,8 @@ class Vehicle {
   /// What the components show on the panel at this state.
   ComponentReadings read(const FlightConditions& c, const ComponentStates& continuous,
                          std::span<const double> discrete) const;
-  /// Sizes of all the components' states, and their initial values.
+  /// Sizes of all the components' states (the actuators' last among the discrete ones), and
+  /// their initial values.
   std::size_t continuous_state_count() const { return continuous_count_; }
   std::size_t discrete_state_count() const { return discrete_count_; }
   ComponentStates initial_continuous_states() const;
@@ -96,6 +111,11 @@ class Vehicle {
   MassProperties mass_;
   std::vector<std::shared_ptr<const ForceModel>> force_models_;  // immutable: shared by loadings
   Limits limits_;
+  FlightControls flight_controls_;
+  std::size_t actuator_offset_ = 0;  // where the actuators' states start among the discrete ones
+  std::span<const double> actuator_states(std::span<const double> discrete) const {
+    return discrete.size() > actuator_offset_ ? discrete.subspan(actuator_offset_) : std::span<const double>();
+  }
   void initialize(ComponentStates& x, std::vector<double>& d, bool in_flight) const;
   static MassSums sums_of(const std::vector<MassElement>& elements, const std::vector<Station>& stations);
 
