@@ -1,11 +1,11 @@
 <?xml version="1.0"?>
-<!-- A normal take-off from runway 09 of the default airfield (elevation 420 m), as the handbook
-     flies it: 2400 lb, flaps up, full rich. The engine is started on the parking brake; then
-     brake off, full throttle, the runway heading held on the rudder and nose wheel, wings level,
-     rotation at 55 KIAS (stick back), and once airborne the climb at 74 KIAS (V_Y). The CSV's
-     on_ground column tells the lift-off: 66 KCAS after 443 m, where the handbook has about
-     55 KIAS and 310 m at this elevation (docs/validation.md). -->
-<scenario name="C172 take-off, runway 09, flaps up, 2400 lb">
+<!-- A short-field take-off from runway 09 of the default airfield (elevation 420 m = 1378 ft), as
+     the handbook flies it (C172P POH sections 4 and 5): 2400 lb, flaps 10, full rich, full
+     throttle on the brakes, then brakes off, the runway heading held on the rudder and nose wheel,
+     wings level, the nose raised from 48 KCAS to lift off near 51 KIAS, the climb at 59 KIAS
+     (the handbook's speed at 50 ft is 56 KIAS) from 50 ft V_Y, 74 KIAS, and from 200 ft flaps up. The CSV's
+     on_ground column tells the lift-off (docs/validation.md gives the figures). -->
+<scenario name="C172 short-field take-off, runway 09, flaps 10, 2400 lb">
   <vehicle file="../../aircraft/c172/aircraft.xml"/>
   <earth model="wgs84_rotating"/>
   <environment>
@@ -29,18 +29,32 @@
     </event>
     <event>
       <at_time unit="s">5</at_time>
-      <set control="parking_brake"><value>0</value></set>
-      <set control="throttle"><value>1</value><ramp unit="s">3</ramp></set>
+      <set control="throttle"><value>1</value><ramp unit="s">2</ramp></set>
+      <set control="flaps"><value>0.3333</value></set>  <!-- 10 deg -->
       <hold kind="heading"><target unit="deg">92</target></hold>
       <hold kind="wings_level"/>
     </event>
     <event>
-      <when variable="calibrated_airspeed"><above unit="kt">55</above></when>
-      <set control="pitch"><value>0.2</value><ramp unit="s">1</ramp></set>
+      <at_time unit="s">10</at_time>
+      <set control="parking_brake"><value>0</value></set>
     </event>
     <event>
-      <when variable="on_ground"><below>0.5</below></when>
-      <hold kind="airspeed"><target unit="kt">74</target></hold>
+      <when variable="calibrated_airspeed"><above unit="kt">48</above></when>
+      <set control="pitch"><value>0.6</value><ramp unit="s">1</ramp></set>
+    </event>
+    <event>
+      <!-- 6 m above the field, clear of the ground: a momentary lift of the main wheels during the
+           rotation must not start the climb hold, which would push the nose down on the runway -->
+      <when variable="altitude"><above unit="m">426</above></when>
+      <hold kind="airspeed"><target unit="kt">59</target></hold>
+    </event>
+    <event>
+      <when variable="altitude"><above unit="m">436</above></when>  <!-- 50 ft: accelerate to V_Y -->
+      <hold kind="airspeed"><target unit="kt">74</target><rate unit="kt/s">1</rate></hold>
+    </event>
+    <event>
+      <when variable="altitude"><above unit="m">480</above></when>  <!-- 200 ft: flaps up -->
+      <set control="flaps"><value>0</value></set>
     </event>
   </events>
   <run>

@@ -1,0 +1,30 @@
+<?xml version="1.0"?>
+<!-- A power-off glide at the handbook's best-glide speed (C172P POH section 3, maximum glide:
+     2400 lb, flaps up, 65 KIAS, zero wind): trimmed in the glide at 6000 ft with the throttle
+     closed and the engine idling, then flown for three minutes with the airspeed held on the
+     elevator and the wings level. The glide ratio is the distance flown over the height lost. -->
+<scenario name="C172 glide at 65 KCAS, power idle, flaps up, 2400 lb">
+  <vehicle file="../../aircraft/c172/aircraft.xml"/>
+  <earth model="wgs84_rotating"/>
+  <loading><total_mass unit="lb">2400</total_mass></loading>
+  <trimmed_start>
+    <latitude unit="deg">47</latitude>
+    <longitude unit="deg">8</longitude>
+    <altitude unit="ft">6000</altitude>
+    <heading unit="deg">90</heading>
+    <calibrated_airspeed unit="kt">65</calibrated_airspeed>
+    <throttle>0</throttle>
+  </trimmed_start>
+  <events>
+    <event>
+      <at_time unit="s">0</at_time>
+      <hold kind="wings_level"/>
+      <hold kind="airspeed"><target unit="kt">65</target></hold>
+    </event>
+  </events>
+  <run>
+    <duration unit="s">180</duration>
+    <step unit="s">0.005</step>
+    <output_interval unit="s">1</output_interval>
+  </run>
+</scenario>
