@@ -79,11 +79,23 @@ MassProperties MassProperties::from_sums_unchecked(double mass_kg, const Eigen::
   p.mass_kg = mass_kg;
   p.first_moment_kgm = first_moment_kgm;
   p.inertia_kgm2 = inertia_kgm2;
-  const Eigen::Matrix<double, 6, 6> M = generalized_mass_matrix(mass_kg, first_moment_kgm, inertia_kgm2);
-  const Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt(M);  // M is symmetric positive definite
-  if (llt.info() != Eigen::Success)
+  // M of (2.24) is [[m 1, -[S]x], [[S]x, I_b]]. Its inverse by blocks, with the Schur complement
+  // of m 1, I_b + [S]x^2 / m = I_cm (the inertia about the centre of mass, Steiner backwards):
+  //   M^-1 = [[1/m + [S]x J [S]x^T / m^2, [S]x J / m], [-J [S]x / m, J]],  J = I_cm^-1.
+  // One 3x3 factorisation instead of a 6x6 one: this runs once per step while fuel burns. M is
+  // positive definite exactly when m > 0 and I_cm is, which the Cholesky factorisation tells.
+  const Eigen::Matrix3d s_cross = skew(first_moment_kgm);
+  const Eigen::Matrix3d inertia_cm = inertia_kgm2 + s_cross * s_cross / mass_kg;
+  const Eigen::LLT<Eigen::Matrix3d> llt(inertia_cm);
+  if (!(mass_kg > 0.0) || llt.info() != Eigen::Success)
     throw std::invalid_argument("the inertia tensor about the body origin is not positive definite");
-  p.generalized_mass_inverse = llt.solve(Eigen::Matrix<double, 6, 6>::Identity());
+  const Eigen::Matrix3d J = llt.solve(Eigen::Matrix3d::Identity());
+  const Eigen::Matrix3d sj_m = s_cross * J / mass_kg;  // [S]x J / m
+  auto& inv = p.generalized_mass_inverse;
+  inv.topLeftCorner<3, 3>() = Eigen::Matrix3d::Identity() / mass_kg - sj_m * s_cross / mass_kg;
+  inv.topRightCorner<3, 3>() = sj_m;
+  inv.bottomLeftCorner<3, 3>() = sj_m.transpose();  // -J [S]x / m: J symmetric, [S]x skew
+  inv.bottomRightCorner<3, 3>() = J;
   return p;
 }
 
