@@ -35,6 +35,14 @@ if [ -x /usr/bin/time ]; then
   rm -f /tmp/flightsim-bench.csv
 fi
 
+if [ -x /usr/bin/time ]; then
+  hour=bench/scenarios/c172_hour.xml
+  say "the one-hour C172 flight ($hour, 10 Hz CSV): wall time, real-time factor, CPU time, peak RSS"
+  /usr/bin/time -f 'cpu %U s user, peak RSS %M KiB' "$build/app/flightsim" run "$hour" --out /tmp/flightsim-hour.csv \
+    2>&1 | grep -E '^(wall time|cpu )' | sed 's/^/[flightsim bench]   /'
+  rm -f /tmp/flightsim-hour.csv
+fi
+
 if [ "$callgrind" = 1 ]; then
   out=$(mktemp /tmp/flightsim-callgrind.XXXXXX)
   valgrind --tool=callgrind --callgrind-out-file="$out" "$build/app/flightsim" run "$scenario" >/dev/null 2>&1
