@@ -17,8 +17,9 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 scene::FrameRequest geometry_request() {
   scene::FrameRequest r;
   r.view = scene::View::Cockpit;
-  r.view_parameters.cockpit_pitch_deg = 0.0;
-  r.view_parameters.eye_body_m = osg::Vec3d(0.1, 0.0, -0.5);  // on the centreline
+  r.view_parameters.seat = scene::CockpitVisual{};
+  r.view_parameters.seat->eye_body_m = osg::Vec3d(0.1, 0.0, -0.5);  // on the centreline
+  r.view_parameters.seat->head_pitch_deg = 0.0;                     // looking level
   r.visibility_m = 1e7;  // no fog: a sharp horizon
   r.show_aircraft = false;
   return r;

@@ -16,4 +16,20 @@
     <blades>2</blades>
     <gear_ratio>6.15</gear_ratio>
   </tail_rotor>
+  <!-- The pilot's seat (the right front seat, the R44's pilot in command) and the instrument
+       console between the front seats, its face tilted back towards the pilots. ESTIMATES from
+       the cabin as drawn and cockpit photographs: the eye 1.15 m ahead of the mast, 0.33 m right
+       of the centreline and 1.63 m above the ground (skids at z = 1.25 m); the console's top row
+       0.6 m ahead of and 0.4 m below the eye, four instruments a row (panel.xml), 3 in dials
+       0.09 m apart; the head at rest 14 deg down, so both rows show below the horizon. -->
+  <cockpit>
+    <eye unit="m">1.10 0.33 -0.38</eye>
+    <head_pitch unit="deg">-14</head_pitch>
+    <panel>
+      <first_centre unit="m">1.72 -0.135 0.02</first_centre>
+      <spacing unit="m">0.09</spacing>
+      <dial_radius unit="m">0.035</dial_radius>
+      <tilt unit="deg">35</tilt>
+    </panel>
+  </cockpit>
 </visual>

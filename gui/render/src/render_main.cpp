@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
     r.view = o.view;
     r.local_time_h = o.time_of_day_h;
     r.day_of_year = o.day_of_year;
+    scene::pan_head(r.view_parameters, o.look_yaw_deg, o.look_pitch_deg);
     osg::ref_ptr<osg::Image> img = renderer.render(world, s, r);
     if (!osgDB::writeImageFile(*img, o.output.string())) {
       std::fprintf(stderr, "flightsim-render: %s: cannot write the image\n", o.output.c_str());

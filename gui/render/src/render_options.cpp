@@ -1,6 +1,7 @@
 #include "render/render_options.h"
 
 #include <charconv>
+#include <cmath>
 
 namespace flightsim::render {
 namespace {
@@ -32,12 +33,21 @@ double parse_time_of_day(const std::string& text) {
   return h + m / 60.0;
 }
 
+void parse_look(const std::string& text, RenderOptions& o) {
+  const auto comma = text.find(',');
+  if (comma == std::string::npos) throw UsageError("--look-deg: expected YAW,PITCH in degrees (e.g. -45,10), found '" + text + "'");
+  o.look_yaw_deg = number<double>(text.substr(0, comma), "--look-deg yaw");
+  o.look_pitch_deg = number<double>(text.substr(comma + 1), "--look-deg pitch");
+  if (std::abs(o.look_yaw_deg) > scene::kHeadYawLimitDeg || std::abs(o.look_pitch_deg) > scene::kHeadPitchLimitDeg)
+    throw UsageError("--look-deg: expected a yaw within +-160 and a pitch within +-60 deg, found '" + text + "'");
+}
+
 }  // namespace
 
 const char* render_usage() {
   return "usage: flightsim-render (SCENARIO.xml [--at-time S] | --replay FILE.flrec --time S)\n"
          "                        [--view cockpit|chase|orbit|tower] [--size WxH] [--time-of-day HH:MM]\n"
-         "                        [--day-of-year N] -o OUT.png\n";
+         "                        [--day-of-year N] [--look-deg YAW,PITCH] -o OUT.png\n";
 }
 
 RenderOptions parse_render_options(const std::vector<std::string>& args) {
@@ -63,6 +73,8 @@ RenderOptions parse_render_options(const std::vector<std::string>& args) {
     } else if (a == "--day-of-year") {
       o.day_of_year = number<int>(value(), a);
       if (o.day_of_year < 1 || o.day_of_year > 366) throw UsageError("--day-of-year: expected 1..366");
+    } else if (a == "--look-deg") {
+      parse_look(value(), o);
     } else if (a == "--replay") {
       o.replay = value();
     } else if (a == "-o") {

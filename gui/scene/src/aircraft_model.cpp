@@ -150,22 +150,23 @@ osg::ref_ptr<osg::Node> nav_lights() {
   return g;
 }
 
-// What the pilot sees of the inside: glareshield, panel with its instrument faces, pillars, headliner.
+// What the pilot sees of the inside: glareshield, the panel's board (the instruments are the
+// scene's CockpitPanel, on the grid of PanelPlacement's defaults: two rows at z -0.27 and
+// -0.175 m, 0.66 m forward), pillars and headliner.
 osg::ref_ptr<osg::Node> cockpit_interior() {
   MeshBuilder b;
-  // Glareshield top 0.28 m below and 0.6 m ahead of the eye: 25 deg down, as over a C172's panel.
-  b.box(osg::Vec3(0.70f, -0.60f, -0.20f), osg::Vec3(0.80f, 0.60f, 0.35f), kPanel);
-  b.box(osg::Vec3(0.60f, -0.60f, -0.23f), osg::Vec3(0.86f, 0.60f, -0.19f), osg::Vec4(0.07f, 0.07f, 0.07f, 1));
-  const float col_y[] = {-0.52f, -0.38f, -0.24f};
-  for (float z : {-0.10f, 0.04f})
-    for (float y : col_y) {
-      b.set_transform(osg::Matrixd::rotate(osg::Vec3d(0, 0, 1), osg::Vec3d(-1, 0, 0)) * osg::Matrixd::translate(0.70f, y, z));
-      b.frustum(0.056f, 0.056f, 0.0f, 0.004f, 20, osg::Vec4(0.55f, 0.55f, 0.55f, 1));
-      b.frustum(0.048f, 0.048f, 0.0f, 0.008f, 20, osg::Vec4(0.02f, 0.02f, 0.02f, 1));
-    }
-  b.set_transform(osg::Matrixd());
-  for (float side : {-1.0f, 1.0f}) rod(b, osg::Vec3(0.74f, side * 0.55f, -0.22f), osg::Vec3(0.34f, side * 0.56f, -0.90f), 0.016f, kFrame);
+  // Glareshield lip 0.16 m below and 0.48 m ahead of the eye: 18 deg down, as over a C172's panel.
+  b.box(osg::Vec3(0.68f, -0.60f, -0.34f), osg::Vec3(0.80f, 0.60f, 0.35f), kPanel);
+  b.box(osg::Vec3(0.60f, -0.60f, -0.38f), osg::Vec3(0.86f, 0.60f, -0.345f), osg::Vec4(0.12f, 0.12f, 0.12f, 1));
+  for (float side : {-1.0f, 1.0f}) rod(b, osg::Vec3(0.74f, side * 0.55f, -0.36f), osg::Vec3(0.34f, side * 0.56f, -0.90f), 0.016f, kFrame);
   rod(b, osg::Vec3(0.34f, -0.57f, -0.90f), osg::Vec3(0.34f, 0.57f, -0.90f), 0.02f, kFrame);
+  // The cabin's walls below the windows (from the sill at z -0.29) and its floor: the outside's
+  // faces are culled from within.
+  const osg::Vec4 trim(0.40f, 0.38f, 0.35f, 1);
+  for (float y : {-0.54f, 0.54f})
+    b.quad(osg::Vec3(0.68f, y, -0.29f), osg::Vec3(0.68f, y, 0.48f), osg::Vec3(-0.9f, y, 0.48f), osg::Vec3(-0.9f, y, -0.29f), trim);
+  b.quad(osg::Vec3(0.68f, -0.54f, 0.48f), osg::Vec3(0.68f, 0.54f, 0.48f), osg::Vec3(-0.9f, 0.54f, 0.48f),
+         osg::Vec3(-0.9f, -0.54f, 0.48f), osg::Vec4(0.22f, 0.21f, 0.20f, 1));
   b.quad(osg::Vec3(0.34f, -0.56f, -0.87f), osg::Vec3(-0.9f, -0.56f, -0.87f), osg::Vec3(-0.9f, 0.56f, -0.87f),
          osg::Vec3(0.34f, 0.56f, -0.87f), osg::Vec4(0.45f, 0.43f, 0.40f, 1));
   osg::ref_ptr<osg::Geode> g = geode(b);

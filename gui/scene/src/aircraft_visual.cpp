@@ -1,6 +1,7 @@
 #include "scene/aircraft_visual.h"
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 #include <string>
 
@@ -32,7 +33,22 @@ struct Reader {
     if (!(in >> v) || (in >> rest) || !(v > 0.0) || v > 1e3) fail(&e, "a positive number up to 1000", "'" + text(e) + "'");
     return v;
   }
+  // An element's unit attribute, where it has one, must be the one the reader converts from.
+  void unit(const XMLElement& e, const char* expected) const {
+    const char* u = e.Attribute("unit");
+    if (u && std::string(u) != expected) fail(&e, std::string("unit=\"") + expected + "\"", std::string("unit=\"") + u + "\"");
+  }
+  double number(const XMLElement& e, double lo, double hi, const char* unit_name) const {
+    unit(e, unit_name);
+    std::istringstream in(text(e));
+    double v = 0.0;
+    std::string rest;
+    if (!(in >> v) || (in >> rest) || !(v >= lo && v <= hi))
+      fail(&e, "a number from " + std::to_string(lo) + " to " + std::to_string(hi) + " " + unit_name, "'" + text(e) + "'");
+    return v;
+  }
   osg::Vec3d vector(const XMLElement& e) const {
+    unit(e, "m");
     std::istringstream in(text(e));
     double x = 0, y = 0, z = 0;
     std::string rest;
@@ -50,6 +66,19 @@ struct Reader {
     if (geared) r.gear_ratio = positive(child(e, "gear_ratio"));
     return r;
   }
+  // <cockpit>: every element optional, the defaults the C172's.
+  CockpitVisual cockpit(const XMLElement& e) const {
+    CockpitVisual c;
+    if (const XMLElement* eye = e.FirstChildElement("eye")) c.eye_body_m = vector(*eye);
+    if (const XMLElement* h = e.FirstChildElement("head_pitch")) c.head_pitch_deg = number(*h, -60.0, 60.0, "deg");
+    if (const XMLElement* p = e.FirstChildElement("panel")) {
+      if (const XMLElement* f = p->FirstChildElement("first_centre")) c.panel.first_centre_body_m = vector(*f);
+      if (const XMLElement* sp = p->FirstChildElement("spacing")) c.panel.spacing_m = number(*sp, 0.02, 0.5, "m");
+      if (const XMLElement* r = p->FirstChildElement("dial_radius")) c.panel.dial_radius_m = number(*r, 0.005, 0.2, "m");
+      if (const XMLElement* t = p->FirstChildElement("tilt")) c.panel.tilt_deg = number(*t, -80.0, 80.0, "deg");
+    }
+    return c;
+  }
 };
 
 }  // namespace
@@ -61,9 +90,17 @@ AircraftVisual read_aircraft_visual(const std::filesystem::path& aircraft_dir) {
       throw fdm::FileError(aircraft_dir, 0, "aircraft", "an aircraft folder", "no such folder");
     return {};
   }
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw fdm::FileError(file, 0, "visual", "a readable file", "it cannot be opened");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_aircraft_visual(text.str(), file);
+}
+
+AircraftVisual parse_aircraft_visual(std::string_view xml, const std::filesystem::path& file) {
   const Reader r{file};
   tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS)
+  if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS)
     throw fdm::FileError(file, doc.ErrorLineNum(), "visual", "well-formed XML", doc.ErrorStr() ? doc.ErrorStr() : "?");
   const XMLElement* root = doc.RootElement();
   if (!root || std::string(root->Name()) != "visual")
@@ -71,6 +108,7 @@ AircraftVisual read_aircraft_visual(const std::filesystem::path& aircraft_dir) {
   const char* model = root->Attribute("model");
   const std::string kind = model ? model : "";
   AircraftVisual v;
+  if (const XMLElement* c = root->FirstChildElement("cockpit")) v.cockpit = r.cockpit(*c);
   if (kind == "airplane") return v;
   if (kind != "rotorcraft") r.fail(root, "model=\"airplane\" or model=\"rotorcraft\"", "'" + kind + "'");
   v.kind = AircraftVisual::Kind::Rotorcraft;

@@ -58,13 +58,15 @@ CameraSetup camera_for(View v, const Pose& pose, const ViewParameters& p) {
   switch (v) {
     case View::Cockpit: {
       // Head rotation: yaw about body z (down), then pitch about the head's y (right).
+      const CockpitVisual seat = p.seat.value_or(CockpitVisual{});
+      const double pitch_deg = seat.head_pitch_deg + p.cockpit_pitch_deg;
       const Eigen::Matrix3d head = (Eigen::AngleAxisd(p.cockpit_yaw_deg * kDeg, Eigen::Vector3d::UnitZ()) *
-                                    Eigen::AngleAxisd(p.cockpit_pitch_deg * kDeg, Eigen::Vector3d::UnitY()))
+                                    Eigen::AngleAxisd(pitch_deg * kDeg, Eigen::Vector3d::UnitY()))
                                        .toRotationMatrix();
       const Eigen::Matrix3d look = B * head;  // columns: forward, right, down
       Eigen::Matrix3d cam;
       cam << look.col(1), -look.col(2), -look.col(0);
-      const osg::Vec3d eye = target + vec(B * eig(p.eye_body_m));
+      const osg::Vec3d eye = target + vec(B * eig(seat.eye_body_m));
       return {view_matrix(cam, eye), eye, 55.0, 0.2, 40000.0};
     }
     case View::Chase: {
@@ -87,5 +89,17 @@ CameraSetup camera_for(View v, const Pose& pose, const ViewParameters& p) {
   }
   return {};
 }
+
+void pan_head(ViewParameters& p, double yaw_deg, double pitch_deg) {
+  p.cockpit_yaw_deg = std::clamp(p.cockpit_yaw_deg + yaw_deg, -kHeadYawLimitDeg, kHeadYawLimitDeg);
+  p.cockpit_pitch_deg = std::clamp(p.cockpit_pitch_deg + pitch_deg, -kHeadPitchLimitDeg, kHeadPitchLimitDeg);
+}
+
+void hat_pan(ViewParameters& p, int x, int y, double dt_s) {
+  const double step = kHatRateDegPerS * std::max(dt_s, 0.0);
+  pan_head(p, std::clamp(x, -1, 1) * step, std::clamp(y, -1, 1) * step);
+}
+
+void centre_head(ViewParameters& p) { p.cockpit_yaw_deg = p.cockpit_pitch_deg = 0.0; }
 
 }  // namespace flightsim::scene

@@ -103,6 +103,29 @@ osg::ref_ptr<osg::Node> nav_lights() {
   return g;
 }
 
+// What the pilot in the right seat sees of the inside (ESTIMATES from cockpit photographs): the
+// centre console under the instruments (their tilted board is the scene's CockpitPanel, placed by
+// visual.xml), the cyclic's centre post with its T-bar grips, the pedals, the floor, the door
+// posts and the roof beam.
+osg::ref_ptr<osg::Node> cockpit_interior() {
+  MeshBuilder b;
+  const osg::Vec4 console(0.13f, 0.13f, 0.14f, 1), floor(0.20f, 0.20f, 0.21f, 1), grip(0.05f, 0.05f, 0.05f, 1);
+  b.box(osg::Vec3(1.40f, -0.23f, 0.12f), osg::Vec3(1.72f, 0.23f, 0.76f), console);   // pedestal
+  b.quad(osg::Vec3(0.40f, -0.62f, 0.76f), osg::Vec3(0.40f, 0.62f, 0.76f), osg::Vec3(1.40f, 0.62f, 0.76f),
+         osg::Vec3(1.40f, -0.62f, 0.76f), floor);
+  rod(b, osg::Vec3(1.15f, 0, 0.76f), osg::Vec3(1.15f, 0, 0.16f), 0.025f, console, 8);          // cyclic post
+  rod(b, osg::Vec3(1.15f, 0, 0.16f), osg::Vec3(0.98f, 0.33f, 0.10f), 0.018f, console, 8);       // to the pilot's grip
+  rod(b, osg::Vec3(1.15f, 0, 0.16f), osg::Vec3(0.98f, -0.33f, 0.10f), 0.018f, console, 8);
+  for (float y : {-0.33f, 0.33f}) rod(b, osg::Vec3(0.98f, y - 0.07f, 0.10f), osg::Vec3(0.98f, y + 0.07f, 0.10f), 0.022f, grip, 8);
+  for (float y : {-0.42f, -0.24f, 0.24f, 0.42f})
+    b.box(osg::Vec3(1.80f, y - 0.04f, 0.50f), osg::Vec3(1.86f, y + 0.04f, 0.62f), grip);  // pedals
+  for (float side : {-1.0f, 1.0f}) rod(b, osg::Vec3(0.95f, side * 0.64f, 0.45f), osg::Vec3(0.95f, side * 0.56f, -0.74f), 0.02f, console);
+  rod(b, osg::Vec3(0.95f, -0.56f, -0.75f), osg::Vec3(0.95f, 0.56f, -0.75f), 0.025f, console);
+  osg::ref_ptr<osg::Geode> g = to_geode(b);
+  g->setNodeMask(kMaskCockpitInterior);
+  return g;
+}
+
 // Blades in the rotor's own axes: the shaft along +z, blade k along azimuth 2 pi k / n.
 osg::ref_ptr<osg::Node> blades(const RotorVisual& r, float chord, const osg::Vec4& colour) {
   MeshBuilder b;
@@ -164,6 +187,7 @@ RotorcraftModel::RotorcraftModel(const AircraftVisual& v) : visual_(v), root_(ne
   outside->addChild(main_.spin.get());
   outside->addChild(tail_.spin.get());
   root_->addChild(outside.get());
+  root_->addChild(cockpit_interior().get());
   turn(main_, 0.0, false);
   turn(tail_, 0.0, false);
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "scene/terrain_mesh.h"
+#include "seven_segment.h"
 
 namespace flightsim::scene {
 
@@ -37,24 +38,10 @@ void RunwayPainter::rect(double s0, double s1, double t0, double t1) {
 }
 
 void RunwayPainter::text(const std::string& digits, double s0, double h) {
-  // Seven-segment digits: a top, b upper right, c lower right, d bottom, e lower left,
-  // f upper left, g middle (bit 0 = a).
-  static constexpr std::array<unsigned, 10> kSegments = {0x3f, 0x06, 0x5b, 0x4f, 0x66, 0x6d, 0x7d, 0x07, 0x7f, 0x6f};
-  const double w = h / 3.0, stroke = h / 12.0, pitch = w + 1.5;
-  double left = -0.5 * (pitch * static_cast<double>(digits.size()) - 1.5);
-  for (char ch : digits) {
-    if (ch < '0' || ch > '9') continue;
-    const unsigned seg = kSegments[static_cast<std::size_t>(ch - '0')];
-    const double l = left, r = left + w, b = s0, top = s0 + h, mid = s0 + 0.5 * h;
-    if (seg & 0x01) rect(top - stroke, top, l, r);
-    if (seg & 0x02) rect(mid, top, r - stroke, r);
-    if (seg & 0x04) rect(b, mid, r - stroke, r);
-    if (seg & 0x08) rect(b, b + stroke, l, r);
-    if (seg & 0x10) rect(b, mid, l, l + stroke);
-    if (seg & 0x20) rect(mid, top, l, l + stroke);
-    if (seg & 0x40) rect(mid - 0.5 * stroke, mid + 0.5 * stroke, l, r);
-    left += pitch;
-  }
+  const double w = h / 3.0, stroke = h / 12.0, gap = 1.5;
+  const double left = -0.5 * seven_segment_width(digits, w, gap);
+  seven_segment(digits, h, w, stroke, gap,
+                [&](double x0, double x1, double y0, double y1) { rect(s0 + y0, s0 + y1, left + x0, left + x1); });
 }
 
 }  // namespace flightsim::scene

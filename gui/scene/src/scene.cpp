@@ -17,6 +17,13 @@ void use_program(osg::Node* n, osg::Program* p) {
   n->getOrCreateStateSet()->setAttributeAndModes(p, osg::StateAttribute::ON);
 }
 
+// The aircraft's panel.xml, the basic flight instruments without one (as the 2-D panel).
+instruments::PanelSpec panel_of(const std::filesystem::path& aircraft_dir) {
+  const std::filesystem::path file = aircraft_dir / "panel.xml";
+  if (std::filesystem::exists(file)) return instruments::read_panel(file);
+  return instruments::parse_panel(instruments::kDefaultPanelXml, "default panel");
+}
+
 }  // namespace
 
 osg::ref_ptr<osg::Uniform> Scene::uniform(const char* name, const osg::Vec3& v) {
@@ -82,12 +89,22 @@ Scene::Scene(const SceneOptions& o)
   vehicle_->getOrCreateStateSet()->addUniform(new osg::Uniform("u_shininess", 1.0f));
   vehicle_->addChild(aircraft_.node());
   objects->addChild(vehicle_.get());
+  cockpit_ = new osg::MatrixTransform;
+  cockpit_->setName("cockpit");
+  panel_ = std::make_unique<CockpitPanel>(panel_of({}), seat_.panel);
+  cockpit_->addChild(panel_->node());
+  objects->addChild(cockpit_.get());
   root_->addChild(objects.get());
   tower_eye_ = tower_eye(*terrain_, frame_);
 }
 
 void Scene::set_aircraft(const std::filesystem::path& aircraft_dir) {
   const AircraftVisual v = read_aircraft_visual(aircraft_dir);
+  auto panel = std::make_unique<CockpitPanel>(panel_of(aircraft_dir), v.cockpit.panel);
+  cockpit_->removeChildren(0, cockpit_->getNumChildren());
+  panel_ = std::move(panel);
+  cockpit_->addChild(panel_->node());
+  seat_ = v.cockpit;
   vehicle_->removeChildren(0, vehicle_->getNumChildren());
   rotorcraft_.reset();
   if (v.kind == AircraftVisual::Kind::Rotorcraft) {
@@ -125,7 +142,10 @@ FrameCamera Scene::update(const fdm::rt::Snapshot& s, const FrameRequest& r) {
     rotorcraft_->update(pose, s.instruments.rotor_rpm, s.time_s);
   else
     aircraft_.update(pose, s.controls, s.instruments.engine_rpm);
+  cockpit_->setMatrix(LocalFrame::model_matrix(pose));
+  panel_->update(s);
   ViewParameters vp = r.view_parameters;
+  if (!vp.seat) vp.seat = seat_;
   vp.tower_eye = tower_eye_;
   FrameCamera fc;
   fc.setup = camera_for(r.view, pose, vp);

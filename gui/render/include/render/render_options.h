@@ -2,7 +2,7 @@
 // The command line of flightsim-render:
 //   flightsim-render (SCENARIO.xml [--at-time S] | --replay FILE.flrec --time S)
 //                    [--view cockpit|chase|orbit|tower] [--size WxH] [--time-of-day HH:MM]
-//                    [--day-of-year N] -o OUT.png
+//                    [--day-of-year N] [--look-deg YAW,PITCH] -o OUT.png
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -19,6 +19,8 @@ struct RenderOptions {
   int width = 1280, height = 720;
   double time_of_day_h = 12.0;  // local civil time at the airfield
   int day_of_year = 172;
+  // The cockpit view's head turned from its rest (scene::pan_head): right and up positive [deg].
+  double look_yaw_deg = 0.0, look_pitch_deg = 0.0;
 };
 
 class UsageError : public std::runtime_error {

@@ -5,6 +5,7 @@
 
 #include <osg/Matrixd>
 
+#include "scene/aircraft_visual.h"
 #include "scene/local_frame.h"
 
 namespace flightsim::scene {
@@ -14,9 +15,10 @@ std::optional<View> view_from_name(const std::string& name);
 const char* view_name(View v);
 
 struct ViewParameters {
-  double cockpit_yaw_deg = 0.0;     // head turned right positive
-  double cockpit_pitch_deg = -8.0;  // head tilted up positive (a pilot looks a little down the nose)
-  osg::Vec3d eye_body_m{0.10, -0.36, -0.50};  // left seat, eye point relative to the body origin
+  // The pilot's head turned from its rest (the seat's head_pitch_deg): right and up positive [deg].
+  double cockpit_yaw_deg = 0.0;
+  double cockpit_pitch_deg = 0.0;
+  std::optional<CockpitVisual> seat;  // the eye point and the head's rest; the scene sets the aircraft's
   double chase_distance_m = 16.0, chase_height_m = 3.5;
   double orbit_azimuth_deg = 140.0;  // from the nose, clockwise seen from above
   double orbit_elevation_deg = 12.0, orbit_distance_m = 22.0;
@@ -31,6 +33,18 @@ struct CameraSetup {
 };
 
 CameraSetup camera_for(View v, const Pose& pose, const ViewParameters& p);
+
+// Panning the cockpit view (the mouse, a hat switch, a key). The head turns within the neck's
+// reach: yaw +-kHeadYawLimitDeg, pitch +-kHeadPitchLimitDeg from the rest.
+inline constexpr double kHeadYawLimitDeg = 160.0, kHeadPitchLimitDeg = 60.0;
+inline constexpr double kHatRateDegPerS = 90.0;  // a hat switch held turns the head this fast
+
+/// Turns the head by yaw_deg (right) and pitch_deg (up) more, within the reach.
+void pan_head(ViewParameters& p, double yaw_deg, double pitch_deg);
+/// A hat switch held for dt_s seconds in a direction: x right, y up, each -1, 0 or +1 (diagonals too).
+void hat_pan(ViewParameters& p, int x, int y, double dt_s);
+/// Back to the rest (looking ahead, a little down).
+void centre_head(ViewParameters& p);
 
 /// The view matrix of a camera at `eye` whose axes right, up and back (unit, orthogonal, ENU) are
 /// the columns of `cam`.

@@ -12,6 +12,7 @@
 #include "fdm/rt/snapshot.h"
 #include "scene/aircraft_model.h"
 #include "scene/camera_rig.h"
+#include "scene/cockpit_panel.h"
 #include "scene/local_frame.h"
 #include "scene/rotorcraft_model.h"
 #include "scene/shader_library.h"
@@ -62,6 +63,10 @@ class Scene {
   /// scene keeps its aircraft). The default is the C172.
   void set_aircraft(const std::filesystem::path& aircraft_dir);
 
+  /// The cockpit of the aircraft drawn: its seat (eye point, head's rest) and panel.
+  const CockpitVisual& seat() const { return seat_; }
+  const CockpitPanel& panel() const { return *panel_; }
+
   /// Places the aircraft and the camera and sets the light for a snapshot.
   FrameCamera update(const fdm::rt::Snapshot& s, const FrameRequest& r);
 
@@ -78,6 +83,9 @@ class Scene {
   AircraftModel aircraft_;
   std::unique_ptr<RotorcraftModel> rotorcraft_;  // when set, drawn instead of aircraft_
   osg::ref_ptr<osg::Group> vehicle_;             // holds the one drawn
+  CockpitVisual seat_;
+  std::unique_ptr<CockpitPanel> panel_;
+  osg::ref_ptr<osg::MatrixTransform> cockpit_;   // the panel, placed in body axes
   osg::Vec3d tower_eye_;
   osg::ref_ptr<osg::Uniform> sun_world_, sun_eye_, up_eye_, sun_colour_, ambient_, zenith_, horizon_sun_,
       horizon_away_, ground_haze_, fog_density_, night_;
