@@ -32,4 +32,11 @@ if(NOT FLIGHTSIM_SANITIZE STREQUAL "thread")
                    ${CMAKE_SOURCE_DIR}/data/scenarios/c172/downwind.xml $<TARGET_FILE:png_stats>)
   set_tests_properties(Render.AReplayAtATimeIsTheFlightAtThatTime PROPERTIES LABELS "scene" TIMEOUT 300
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_osmesa.supp")
+  # The replay of an R44 recording is drawn as the R44 (the recording's aircraft folder), not as the
+  # default aircraft.
+  add_test(NAME Render.AReplayIsDrawnAsTheRecordingsAircraft
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_replay_aircraft_test.sh $<TARGET_FILE:flightsim>
+                   ${CMAKE_SOURCE_DIR}/data $<TARGET_FILE:png_stats>)
+  set_tests_properties(Render.AReplayIsDrawnAsTheRecordingsAircraft PROPERTIES LABELS "scene" TIMEOUT 300
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_osmesa.supp")
 endif()

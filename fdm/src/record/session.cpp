@@ -66,6 +66,18 @@ const char* to_string(VehicleFileStatus s) {
   return "?";
 }
 
+std::optional<std::filesystem::path> aircraft_folder(const RecordingHeader& h, const std::filesystem::path& recording_file) {
+  const std::filesystem::path vehicle = h.vehicle_file;
+  if (vehicle.empty()) return std::nullopt;
+  std::vector<std::filesystem::path> candidates{vehicle};
+  if (vehicle.is_relative()) candidates.push_back(recording_file.parent_path() / vehicle);
+  for (const auto& c : candidates) {
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(c, ec)) return c.parent_path().empty() ? "." : c.parent_path().lexically_normal();
+  }
+  return std::nullopt;
+}
+
 namespace {
 // The terrain (a heightfield) is the scenario file's; the rest is in the header.
 Environment environment_of(const RecordingHeader& h, Scenario sc) {

@@ -28,11 +28,17 @@ int main(int argc, char** argv) {
     scene::SceneOptions options;
     options.shader_dir = paths::find_resources().shader_dir();  // installed or in the build tree
     scene::Scene world(options);
-    // The scenario's aircraft (a recording is drawn as the default aircraft: it names no folder).
-    if (o.replay.empty()) world.set_aircraft(fdm::load_scenario(o.scenario).vehicle_file.parent_path());
-    const fdm::rt::Snapshot s = o.replay.empty()
-                                    ? render::run_scenario_to(o.scenario, o.at_time_s, world.shared_terrain())
-                                    : render::replay_snapshot_at(o.replay, o.at_time_s, std::cerr);
+    // The scenario's aircraft, or the recording's (the folder of its vehicle file; the default
+    // aircraft when that cannot be found).
+    fdm::rt::Snapshot s;
+    if (o.replay.empty()) {
+      world.set_aircraft(fdm::load_scenario(o.scenario).vehicle_file.parent_path());
+      s = render::run_scenario_to(o.scenario, o.at_time_s, world.shared_terrain());
+    } else {
+      const render::ReplayFrame f = render::replay_frame_at(o.replay, o.at_time_s, std::cerr);
+      if (f.aircraft_dir) world.set_aircraft(*f.aircraft_dir);
+      s = f.snapshot;
+    }
     render::OffscreenRenderer renderer(o.width, o.height);
     scene::FrameRequest r;
     r.view = o.view;

@@ -30,6 +30,13 @@ VehicleFileStatus check_vehicle_file(const RecordingHeader& h);
 VehicleFileStatus check_file(const std::filesystem::path& file, const FileChecksum& recorded);
 const char* to_string(VehicleFileStatus s);
 
+/// The aircraft folder of a recording: the folder of its header's vehicle file, which is what
+/// the scene draws (scene::Scene::set_aircraft). The recorder wrote the path as the scenario
+/// reader gave it, relative to the folder the recording was made in when relative: it is looked
+/// for from the current folder, then from the folder of `recording_file`. nullopt when the vehicle
+/// file is in neither.
+std::optional<std::filesystem::path> aircraft_folder(const RecordingHeader& h, const std::filesystem::path& recording_file);
+
 /// The environment and the simulation, at its initial conditions, that the header describes.
 /// The terrain comes from the header's scenario file (FileError if it cannot be read), flat
 /// without one.
