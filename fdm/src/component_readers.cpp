@@ -349,8 +349,8 @@ std::unique_ptr<ForceModel> read_fuselage(const XmlDocument& doc, const XmlEleme
 // ---- landing gear ----------------------------------------------------------------------------
 
 std::unique_ptr<ForceModel> read_landing_gear_leg(const XmlDocument& doc, const XmlElement& e) {
-  doc.allow_only(e, {"attachment", "contact", "spring", "damping", "rebound_damping", "friction", "brake", "max_steer",
-                     "breakaway", "bristle_damping_ratio", "stick_speed"});
+  doc.allow_only(e, {"attachment", "contact", "spring", "damping", "rebound_damping", "stroke", "friction", "brake",
+                     "max_steer", "breakaway", "bristle_damping_ratio", "stick_speed"});
   doc.attribute(e, "name");
   LandingGearParams p;
   p.attachment_body_m = doc.vector3(doc.child(e, "attachment"), Quantity::Length);
@@ -362,6 +362,12 @@ std::unique_ptr<ForceModel> read_landing_gear_leg(const XmlDocument& doc, const 
   p.spring_N_per_m = positive(doc, e, "spring", Quantity::Stiffness);
   p.damping_N_s_per_m = non_negative(doc, e, "damping", Quantity::Damping);
   p.rebound_damping_N_s_per_m = optional_non_negative(doc, e, "rebound_damping", Quantity::Damping);
+  if (doc.optional_child(e, "stroke")) {
+    p.stroke_m = positive(doc, e, "stroke", Quantity::Length);
+    if (*p.stroke_m > strut)
+      doc.fail(doc.child(e, "stroke"), "a stroke no longer than the strut (" + format_number(strut) + " m)",
+               format_number(*p.stroke_m) + " m");
+  }
   if (const XmlElement* f = doc.optional_child(e, "friction")) {
     if (const auto surface = doc.optional_attribute(*f, "surface")) {
       if (const XmlElement* c = f->FirstChildElement())

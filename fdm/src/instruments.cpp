@@ -102,6 +102,8 @@ InstrumentData instrument_data(const Simulation& sim, const Controls& controls) 
   d.fuel_flow_kg_s = r.fuel_flow_kg_s;
   d.fuel_kg = sim.fuel_total_kg();
   d.wheels_on_ground = r.wheels_on_ground;
+  d.bottomed_compression_m = r.bottomed_compression_m;
+  d.bottomed_stroke_m = r.bottomed_stroke_m;
   fill_clearances(sim, c, d);
   return d;
 }

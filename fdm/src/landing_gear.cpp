@@ -49,11 +49,19 @@ LandingGearLeg::LandingGearLeg(LandingGearParams p) : p_(std::move(p)) {
   if (!(p_.bristle_damping_ratio >= 0.0) || !std::isfinite(p_.bristle_damping_ratio))
     bad("the bristle damping ratio must be >= 0");
   if (!(p_.stick_speed_mps > 0.0) || !std::isfinite(p_.stick_speed_mps)) bad("the stick speed must be positive");
+  const double strut_m = (p_.contact_body_m - p_.attachment_body_m).norm();
+  if (p_.stroke_m && !(*p_.stroke_m > 0.0 && *p_.stroke_m <= strut_m))
+    bad("the stroke must be positive and no longer than the strut");
 }
 
 void LandingGearLeg::read(const FlightConditions& c, std::span<const double>, std::span<const double> d,
                           ComponentReadings& readings) const {
-  if (evaluate(c, d).in_contact) ++readings.wheels_on_ground;
+  const GearContact g = evaluate(c, d);
+  if (g.in_contact) ++readings.wheels_on_ground;
+  if (g.bottomed && g.compression_m - *p_.stroke_m > readings.bottomed_compression_m - readings.bottomed_stroke_m) {
+    readings.bottomed_compression_m = g.compression_m;
+    readings.bottomed_stroke_m = *p_.stroke_m;
+  }
 }
 
 void LandingGearLeg::initialize(std::span<double>, std::span<double> d) const {
@@ -83,7 +91,8 @@ GearContact LandingGearLeg::evaluate(const FlightConditions& c, std::span<const 
 
   // (2.206): with the strut's unit vector e_s (down the strut), the unloaded wheel is s_e above the
   // plane; it reaches the plane after moving x = s_e / (n . e_s) up the strut: u = 1 - x / L.
-  // Beyond the strut's top (u < 0) the spring goes on linearly: no bottoming stop here.
+  // Beyond the stroke the strut bottoms (the stop below); without one, and beyond the strut's top
+  // (u < 0), the spring goes on linearly.
   const Eigen::Vector3d es_body = (p_.contact_body_m - p_.attachment_body_m).normalized();
   const Eigen::Vector3d es = T_ned_from_body * es_body;
   const double n_es = n.dot(es);
@@ -104,9 +113,12 @@ GearContact LandingGearLeg::evaluate(const FlightConditions& c, std::span<const 
   g.normal_ned = n;
   g.contact_body_m = p_.contact_body_m - x * es_body;
   g.contact_ecef_m = c.pos_ecef_m + c.T_ecef_from_body * g.contact_body_m;
-  // (2.208), pushing only.
+  // (2.208), pushing only; past the stroke, the bottoming stop (landing_gear.h).
   const double damping = x_dot >= 0.0 ? p_.damping_N_s_per_m : p_.rebound_damping_N_s_per_m.value_or(p_.damping_N_s_per_m);
-  const double fn = std::max(0.0, p_.spring_N_per_m * x + damping * x_dot);
+  double spring_N = p_.spring_N_per_m * x;
+  g.bottomed = p_.stroke_m && x > *p_.stroke_m;
+  if (g.bottomed) spring_N += kBottomingStiffnessRatio * p_.spring_N_per_m * (x - *p_.stroke_m);
+  const double fn = std::max(0.0, spring_N + damping * x_dot);
   g.normal_force_N = fn;
 
   // The wheel's rolling direction: body x turned by the steering about the strut, in the plane.

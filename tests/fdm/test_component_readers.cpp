@@ -411,6 +411,8 @@ TEST(ComponentReaders, RejectMalformedSectionsWithAPreciseMessage) {
        {"bad.xml:9:", "<friction>", "surface=\"concrete\", \"tarmac\"", "surface='asphalt'"}},
       {"zero-length strut", edit(vehicle_with(kLeg), "1 0 1<", "1 0 0.5<"),
        {"bad.xml:6:", "<contact>", "more than 1 um from the attachment"}},
+      {"stroke longer than the strut", edit(vehicle_with(kLeg), "      <friction", "<stroke unit=\"in\">20</stroke>\n      <friction"),
+       {"bad.xml:9:", "<stroke>", "a stroke no longer than the strut (0.5 m)", "0.508 m"}},
       {"duplicate leg", edit(vehicle_with(kLeg), "    </leg>\n", "    </leg>\n<leg name=\"nose\"/>\n"),
        {"bad.xml:11:", "<leg>", "a leg name not used before", "'nose'"}},
       {"brake group", edit(vehicle_with(kLeg), "<friction surface=\"concrete\"/>", "<brake group=\"middle\"/>"),

@@ -71,7 +71,8 @@ fdm::LandingGearParams leg(const Vector3d& contact, double spring_lbf_ft, double
   return p;
 }
 
-Aircraft tricycle() {
+// `stroke_m`: every leg's, if set.
+Aircraft tricycle(std::optional<double> stroke_m = std::nullopt) {
   fdm::LandingGearParams nose = leg(from_structural(-6.8, 0, -19.5), 1800, 600);
   nose.max_steer_rad = 10.0 * kDeg;
   fdm::LandingGearParams left = leg(from_structural(58.2, -43, -15.5), 5400, 1600);
@@ -80,7 +81,8 @@ Aircraft tricycle() {
   right.brake = fdm::BrakeGroup::Right;
   Aircraft a;
   std::vector<std::unique_ptr<fdm::ForceModel>> models;
-  for (const auto& p : {nose, left, right}) {
+  for (auto p : {nose, left, right}) {
+    p.stroke_m = stroke_m;
     auto l = std::make_unique<fdm::LandingGearLeg>(p);
     a.legs.push_back(l.get());
     models.push_back(std::move(l));
@@ -463,6 +465,75 @@ TEST(LandingGear, SurfaceTableAndParameterChecks) {
   p = test_leg();
   p.spring_N_per_m = 0.0;
   EXPECT_THROW(fdm::LandingGearLeg{p}, std::invalid_argument);
+}
+
+// Bottoming (landing_gear.h): past its stroke s the strut adds k_stop (x - s), k_stop = 10 k.
+// The test leg: k = 50 kN/m, c = 5000 N s/m, a 0.5 m strut; its stroke 0.1 m.
+fdm::LandingGearParams stroked_leg() {
+  fdm::LandingGearParams p = test_leg();
+  p.stroke_m = 0.1;
+  return p;
+}
+
+TEST(LandingGear, BeyondItsStrokeTheStrutBottomsOnAStiffContinuousStop) {
+  const OneLeg free_leg(test_leg()), l(stroked_leg());
+  const auto d = no_anchor();
+  // Within the stroke: the stroke changes nothing, bit for bit.
+  const fdm::FlightConditions within = l.at(-0.08, {0, 0, 0.3});
+  const fdm::GearContact a = l.leg.evaluate(within, d), b = free_leg.leg.evaluate(within, d);
+  EXPECT_FALSE(a.bottomed);
+  EXPECT_EQ(a.normal_force_N, b.normal_force_N);
+  EXPECT_EQ(a.forces.force_body_N, b.forces.force_body_N);
+  // Beyond it: spring, stop and damper, (2.208) plus the stop. The tolerance, 0.1 N, is that of
+  // NormalForceIsTheStrutsSpringAndDamper (the compression's rounding at a 6.4e6 m radius).
+  const fdm::GearContact g = l.leg.evaluate(l.at(-0.15, {0, 0, 0.2}), d);
+  ASSERT_TRUE(g.bottomed);
+  EXPECT_NEAR(g.compression_m, 0.15, 1e-6);
+  EXPECT_NEAR(g.normal_force_N, 50000 * 0.15 + 10 * 50000 * (0.15 - 0.1) + 5000 * 0.2, 0.1);
+  // Continuous at the stroke: across 2 um of compression the force moves by at most the steeper
+  // slope, 11 k, times 2 um (11 mN), plus the 0.1 N rounding bound; the stop's own step would be 0.
+  const double below = l.leg.evaluate(l.at(-0.1 + 1e-6, {0, 0, 0}), d).normal_force_N;
+  const double above = l.leg.evaluate(l.at(-0.1 - 1e-6, {0, 0, 0}), d).normal_force_N;
+  EXPECT_NEAR(above - below, 0.0, 11 * 50000 * 2e-6 + 0.1);
+  EXPECT_GT(above, below);
+  // What the runtime's StrutOverTravel event reads: the compression and the stroke.
+  fdm::ComponentReadings r;
+  l.leg.read(l.at(-0.15, {0, 0, 0}), {}, d, r);
+  EXPECT_NEAR(r.bottomed_compression_m, 0.15, 1e-6);
+  EXPECT_EQ(r.bottomed_stroke_m, 0.1);
+  fdm::ComponentReadings none;
+  l.leg.read(within, {}, d, none);
+  EXPECT_EQ(none.bottomed_compression_m, 0.0);
+  EXPECT_EQ(none.bottomed_stroke_m, 0.0);
+}
+
+// A leg without a stroke is the leg as it was: (2.208) alone however far it is pushed, bit for
+// bit, never bottomed, and a whole touchdown flies the same with a stroke the leg never reaches.
+TEST(LandingGear, WithoutAStrokeTheStrutIsTheSpringAndDamperBitForBit) {
+  const OneLeg l(test_leg());
+  const auto d = no_anchor();
+  for (double depth : {0.05, 0.3, 0.6}) {
+    const fdm::GearContact g = l.leg.evaluate(l.at(-depth, {0, 0, 0.4}), d);
+    ASSERT_TRUE(g.in_contact);
+    EXPECT_FALSE(g.bottomed);
+    EXPECT_EQ(g.normal_force_N, std::max(0.0, 50000 * g.compression_m + 5000 * g.compression_rate_mps));
+    fdm::ComponentReadings r;
+    l.leg.read(l.at(-depth, {0, 0, 0}), {}, d, r);
+    EXPECT_EQ(r.bottomed_compression_m, 0.0);
+  }
+  const Aircraft plain = tricycle();
+  const auto land = [](const Aircraft& a) {
+    fdm::InitialConditions ic = standing(0.0, 0.0);
+    ic.position.height_m = 1.6;
+    ic.vel_ned_mps = {25, 0.5, 1.5};
+    fdm::Simulation sim(a.vehicle, environment(std::make_shared<fdm::FlatTerrain>(0.0)), ic, kStep);
+    run(sim, 2.0);
+    return sim.state();
+  };
+  const fdm::RigidBodyState s = land(plain);
+  EXPECT_GT(s.pos_ecef_m.norm(), 6e6);
+  EXPECT_EQ(s.pos_ecef_m, land(tricycle(0.49)).pos_ecef_m);  // 1 cm short of each strut's length
+  EXPECT_EQ(s.vel_body_mps, land(tricycle(0.49)).vel_body_mps);
 }
 
 }  // namespace

@@ -163,8 +163,8 @@ TEST(RecordingReader, AFileThatIsNotARecordingIsAClearError) {
   expect_file_error(bytes_of(""), "found 0 bytes");
   auto bytes = encode(synthetic_stream(3), 2);
   auto v2 = bytes;
-  v2[8] = 3;  // version field: one this reader does not know
-  expect_file_error(v2, "expected recording format version 1 to 2, found version 3");
+  v2[8] = 4;  // version field: one this reader does not know
+  expect_file_error(v2, "expected recording format version 1 to 3, found version 4");
   auto header = bytes;
   header[20] ^= 1;  // inside the header payload
   expect_file_error(header, "header CRC-32");

@@ -1,7 +1,9 @@
 // Crash events of a landing: a C172 dropped onto flat ground from its resting attitude. The sink
 // rate at touchdown decides (the aircraft file's max_touchdown_sink_rate, 10.2 ft/s = 3.11 m/s
 // from 14 CFR 23.473(d) and 23.727): dropped from 2 m it touches down at some 6 m/s, a crash; from
-// 0.3 m at under 2.5 m/s, a landing.
+// 0.3 m at under 2.5 m/s, a landing. The struts' strokes (the aircraft file's <stroke>, the
+// compression of each leg at that limit) decide whether the gear bottoms: from 2 m the main
+// struts go beyond theirs; within the limit none does.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,6 +20,8 @@ using fdm::rt::EventKind;
 
 constexpr double kStep = 0.005;  // the C172's scenarios' step
 constexpr double kG = 9.80;      // gravity at 45 deg latitude, less the centrifugal part
+constexpr double kIn = 0.0254;
+constexpr double kNoseStroke = 3.0 * kIn, kMainStroke = 2.0 * kIn;  // the aircraft file's <stroke>s
 
 struct Drop {
   std::vector<fdm::rt::Event> events;
@@ -54,7 +58,8 @@ Drop drop(double height_m) {
 }
 
 bool crash(const fdm::rt::Event& e) {
-  return e.kind == EventKind::HardLanding || e.kind == EventKind::StructureStrike || e.kind == EventKind::GroundImpact;
+  return e.kind == EventKind::HardLanding || e.kind == EventKind::StructureStrike || e.kind == EventKind::GroundImpact ||
+         e.kind == EventKind::StrutOverTravel;
 }
 
 TEST(CrashEvents, ADropFromTwoMetresIsAHardLanding) {
@@ -73,6 +78,24 @@ TEST(CrashEvents, ADropFromThirtyCentimetresIsALanding) {
   const Drop d = drop(0.3);
   for (const auto& e : d.events) EXPECT_FALSE(crash(e)) << "event kind " << int(e.kind) << " value " << e.value;
   EXPECT_EQ(d.wheels_on_ground, 3);  // it landed, and stands on its three wheels
+}
+
+TEST(CrashEvents, ADropFromTwoMetresBottomsTheMainStruts) {
+  const Drop d = drop(2.0);
+  const auto over = std::find_if(d.events.begin(), d.events.end(), [](const auto& e) { return e.kind == EventKind::StrutOverTravel; });
+  ASSERT_NE(over, d.events.end()) << d.events.size() << " events";
+  // The stroke of the leg furthest beyond its own when the first one bottoms.
+  EXPECT_TRUE(std::abs(over->limit - kMainStroke) < 1e-12 || std::abs(over->limit - kNoseStroke) < 1e-12) << over->limit;
+  EXPECT_GT(over->value, over->limit);
+  EXPECT_LT(over->value, 20.0 * kIn);  // within the strut's length: it is the first publication beyond the stroke
+}
+
+// A firm landing within what the gear is made for: dropped from 0.5 m it touches down at about
+// 2.8 m/s, 90 % of the 3.11 m/s limit; no strut goes beyond its stroke, and it is no crash.
+TEST(CrashEvents, AFirmTouchdownWithinTheSinkLimitDoesNotBottomTheStruts) {
+  const Drop d = drop(0.5);
+  for (const auto& e : d.events) EXPECT_FALSE(crash(e)) << "event kind " << int(e.kind) << " value " << e.value;
+  EXPECT_EQ(d.wheels_on_ground, 3);
 }
 
 }  // namespace

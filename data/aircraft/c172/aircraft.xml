@@ -514,6 +514,7 @@
       <contact unit="in">47.8 0 56</contact>
       <spring unit="lbf/ft">1800</spring>
       <damping unit="lbf*s/ft">600</damping>
+      <stroke unit="in">3.0</stroke>  <!-- ESTIMATE: this leg's compression in a level drop at the 10.2 ft/s reserve-energy sink rate (23.727, <limits>), 2.74 in, rounded up to the half inch -->
       <friction><static>0.8</static><kinetic>0.5</kinetic><rolling>0.02</rolling></friction>
       <max_steer unit="deg">10</max_steer>  <!-- csv BOGEY:NOSE_max_steer 10 DEG -->
     </leg>
@@ -523,6 +524,7 @@
       <contact unit="in">-17.2 -43 52</contact>
       <spring unit="lbf/ft">5400</spring>
       <damping unit="lbf*s/ft">1600</damping>
+      <stroke unit="in">2.0</stroke>  <!-- ESTIMATE: as the nose leg's, 1.87 in at 10.2 ft/s, rounded up to the half inch -->
       <friction><static>0.8</static><kinetic>0.5</kinetic><rolling>0.02</rolling></friction>
       <brake group="left"/>   <!-- csv LEFT_MAIN_brake_group LEFT -->
     </leg>
@@ -532,6 +534,7 @@
       <contact unit="in">-17.2 43 52</contact>
       <spring unit="lbf/ft">5400</spring>
       <damping unit="lbf*s/ft">1600</damping>
+      <stroke unit="in">2.0</stroke>  <!-- ESTIMATE: as the nose leg's, 1.87 in at 10.2 ft/s, rounded up to the half inch -->
       <friction><static>0.8</static><kinetic>0.5</kinetic><rolling>0.02</rolling></friction>
       <brake group="right"/>  <!-- csv RIGHT_MAIN_brake_group RIGHT -->
     </leg>

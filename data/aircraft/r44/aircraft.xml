@@ -171,12 +171,16 @@
          contacts 1.1 m ahead of and 1.3 m behind the centre of mass, which is 1.25 m above the ground.
          Stiffness: 5 cm static deflection at 2400 lb on four points (53 kN/m each); damping half of the
          critical value for a quarter of the mass. Skid on concrete: sliding friction; the "rolling" friction
-         is the sliding one too (a skid does not roll), so a skid grips alike in every direction. -->
+         is the sliding one too (a skid does not roll), so a skid grips alike in every direction.
+         Strokes, ESTIMATES: each skid point's compression in a level drop at the 3.1 m/s reserve-energy sink
+         rate of <limits> (27.725, 27.727), front 0.158 m and rear 0.141 m, rounded up to the centimetre: a
+         touchdown within the limit does not bottom the skids (docs/realtime.md). -->
     <leg name="left front skid">
       <attachment unit="m">1.1 -1.09 1.05</attachment>
       <contact unit="m">1.1 -1.09 1.25</contact>
       <spring unit="N/m">53000</spring>
       <damping unit="N*s/m">3800</damping>
+      <stroke unit="m">0.16</stroke>
       <friction><static>0.6</static><kinetic>0.45</kinetic><rolling>0.45</rolling></friction>
     </leg>
     <leg name="right front skid">
@@ -184,6 +188,7 @@
       <contact unit="m">1.1 1.09 1.25</contact>
       <spring unit="N/m">53000</spring>
       <damping unit="N*s/m">3800</damping>
+      <stroke unit="m">0.16</stroke>
       <friction><static>0.6</static><kinetic>0.45</kinetic><rolling>0.45</rolling></friction>
     </leg>
     <leg name="left rear skid">
@@ -191,6 +196,7 @@
       <contact unit="m">-1.3 -1.09 1.25</contact>
       <spring unit="N/m">53000</spring>
       <damping unit="N*s/m">3800</damping>
+      <stroke unit="m">0.15</stroke>
       <friction><static>0.6</static><kinetic>0.45</kinetic><rolling>0.45</rolling></friction>
     </leg>
     <leg name="right rear skid">
@@ -198,6 +204,7 @@
       <contact unit="m">-1.3 1.09 1.25</contact>
       <spring unit="N/m">53000</spring>
       <damping unit="N*s/m">3800</damping>
+      <stroke unit="m">0.15</stroke>
       <friction><static>0.6</static><kinetic>0.45</kinetic><rolling>0.45</rolling></friction>
     </leg>
   </landing_gear>

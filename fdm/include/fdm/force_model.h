@@ -33,6 +33,10 @@ struct ComponentReadings {
   bool low_rotor_rpm = false;         // below the rotor's low-rpm warning speed
   int engines_running = 0;
   int wheels_on_ground = 0;           // landing-gear legs in contact
+  /// The landing-gear leg furthest beyond its stroke (a bottomed strut, LandingGearParams::stroke_m):
+  /// its compression and its stroke [m]; both 0 when no strut is bottomed.
+  double bottomed_compression_m = 0.0;
+  double bottomed_stroke_m = 0.0;
 };
 
 /// The control surfaces' deflections [rad], positive trailing edge down (elevator, ailerons,

@@ -33,6 +33,8 @@ struct InstrumentData {
   double fuel_flow_kg_s = 0.0;
   double fuel_kg = 0.0;                 // in all tanks
   int wheels_on_ground = 0;             // landing-gear legs in contact
+  double bottomed_compression_m = 0.0;  // the strut furthest beyond its stroke, and that stroke
+  double bottomed_stroke_m = 0.0;       // (0 and 0: none bottomed), see ComponentReadings
   /// Over the terrain under the body origin: the origin's height, and the lowest centre of a
   /// mass element (the structure's clearance; below zero a part of the airframe is in the
   /// ground). +infinity without a terrain.

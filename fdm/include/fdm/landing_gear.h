@@ -52,6 +52,10 @@ struct LandingGearParams {
   double spring_N_per_m = 0.0;
   double damping_N_s_per_m = 0.0;                 // while compressing
   std::optional<double> rebound_damping_N_s_per_m;  // while extending (default: the same)
+  /// The strut's maximum compression along it. Beyond it the strut bottoms out: a stop
+  /// kBottomingStiffnessRatio times stiffer than the spring (see LandingGearLeg). Unset: no stop
+  /// (the spring goes on linearly, as before strokes existed).
+  std::optional<double> stroke_m;
   /// The tyre's coefficients on every surface; unset: by the surface (surface_friction()).
   std::optional<TyreFriction> friction;
   BrakeGroup brake = BrakeGroup::None;
@@ -73,6 +77,7 @@ struct GearContact {
   bool in_contact = false;
   double compression_m = 0.0;       // along the strut (x of 2.208)
   double compression_rate_mps = 0.0;
+  bool bottomed = false;            // compressed beyond the stroke: the stop pushes too
   double normal_force_N = 0.0;      // F_N >= 0, along the terrain normal
   Eigen::Vector3d contact_body_m = Eigen::Vector3d::Zero();   // the point where it acts
   Eigen::Vector3d contact_ecef_m = Eigen::Vector3d::Zero();
@@ -89,6 +94,16 @@ struct GearContact {
   Eigen::Vector3d anchor_offset_ned_m = Eigen::Vector3d::Zero();  // contact point minus anchor, in the plane
   ForcesMoments forces;             // body axes, about the body origin
 };
+
+// Bottoming: past its stroke s a strut is solid, and the load goes through the tyre and the
+// structure. The normal force gains k_stop (x - s) with k_stop = kBottomingStiffnessRatio x k: the
+// force is continuous at x = s (only its slope jumps, from k to 11 k), so the integrator sees no
+// step. Why 10: an aircraft tyre's vertical stiffness is several times the strut's (a 5.00-5
+// tyre, some 150-250 kN/m, against the C172 main leg's 79 kN/m), and the airframe behind it
+// stiffer still; a solid stop (100 k or more) would put the leg's mode beyond the step's reach
+// (sqrt(11) raises it from about 13 to 44 rad/s for a C172 main leg, 0.22 rad per 5 ms step,
+// well inside RK4's stability; 101 k would give 0.66).
+inline constexpr double kBottomingStiffnessRatio = 10.0;
 
 class LandingGearLeg final : public ForceModel {
  public:

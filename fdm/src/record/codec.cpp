@@ -187,7 +187,7 @@ void put_event(ByteWriter& w, const rt::EventRecord& e) {
 rt::EventRecord get_event(ByteReader& r) {
   rt::EventRecord e;
   e.serial = r.u64();
-  e.event.kind = static_cast<rt::EventKind>(r.below(6, "event"));
+  e.event.kind = static_cast<rt::EventKind>(r.below(7, "event"));  // 6, strut over-travel: version 3
   e.event.time_s = r.f64();
   e.event.value = r.f64();
   e.event.limit = r.f64();

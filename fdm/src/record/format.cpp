@@ -15,6 +15,7 @@ const char* to_string(rt::EventKind k) {
     case rt::EventKind::GroundImpact: return "ground impact";
     case rt::EventKind::HardLanding: return "hard landing";
     case rt::EventKind::StructureStrike: return "structure strike";
+    case rt::EventKind::StrutOverTravel: return "strut over-travel";
   }
   return "event";
 }

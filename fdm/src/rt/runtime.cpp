@@ -334,6 +334,8 @@ void Runtime::check_limits(const InstrumentData& d) {
   }
   touching_ = touching;
   last_vertical_speed_ = d.vertical_speed_mps;
+  // A strut beyond its stroke: the landing went past what the gear absorbs, whatever the sink.
+  edge(d.bottomed_compression_m > 0.0, bottomed_, EventKind::StrutOverTravel, d.bottomed_compression_m, d.bottomed_stroke_m);
 }
 
 // No touchdown across a jump: the next publication starts the history afresh.

@@ -1,5 +1,5 @@
 #pragma once
-// The flightsim recording format, version 2 (docs/recording.md): a header, then append-only
+// The flightsim recording format, version 3 (docs/recording.md): a header, then append-only
 // chunks, each with its own CRC-32 and decodable on its own, so a torn or damaged chunk costs
 // that chunk only. All fields little-endian; doubles as their exact IEEE-754 bits.
 #include <array>
@@ -16,8 +16,9 @@ namespace fdm::record {
 
 inline constexpr std::array<std::uint8_t, 8> kMagic{'F', 'L', 'T', 'S', 'R', 'E', 'C', 0x1A};
 /// Version 2 adds the moment record (type 6: the complete simulation moment a recording starts
-/// from), the Restore and RecordMoment commands and the crash event; version 1 files still read.
-inline constexpr std::uint16_t kVersion = 2;
+/// from), the Restore and RecordMoment commands and the crash event; version 3 the event kind 6
+/// (strut over-travel). Versions 1 and 2 still read.
+inline constexpr std::uint16_t kVersion = 3;
 inline constexpr std::uint16_t kOldestVersion = 1;
 inline constexpr std::size_t kPreambleBytes = 16;      // magic, version, flags, header length
 inline constexpr std::uint32_t kMaxHeaderBytes = 1u << 20;

@@ -141,6 +141,7 @@ class Runtime final : public SnapshotSource {
   std::uint64_t event_count_ = 0;
   std::array<Event, kRecentEvents> recent_events_{};
   bool over_g_ = false, under_g_ = false, overspeed_ = false, below_ground_ = false;  // edge detection
+  bool bottomed_ = false;            // a strut beyond its stroke at the last publication
   bool structure_down_ = false;
   bool touching_ = true;             // wheels on the ground at the last publication
   double last_vertical_speed_ = 0.0;  // at the last publication (the sink rate before a touchdown)

@@ -41,8 +41,10 @@ struct Fault {
 ///  - HardLanding: the landing gear touched down sinking faster than the gear can absorb
 ///    (RuntimeConfig::crash_sink_rate_mps);
 ///  - StructureStrike: a structure point (the centre of a mass element: engine, wing, tail, not a
-///    wheel) reached the ground.
-enum class EventKind : std::uint8_t { OverG, UnderG, Overspeed, GroundImpact, HardLanding, StructureStrike };
+///    wheel) reached the ground;
+///  - StrutOverTravel: a landing-gear strut compressed beyond its stroke (it bottomed: the load
+///    went into the structure). Value: the compression [m]; limit: the stroke [m].
+enum class EventKind : std::uint8_t { OverG, UnderG, Overspeed, GroundImpact, HardLanding, StructureStrike, StrutOverTravel };
 struct Event {
   EventKind kind = EventKind::OverG;
   double time_s = 0.0;
