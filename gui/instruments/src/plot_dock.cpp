@@ -1,6 +1,7 @@
 #include "flightsim/instruments/plot_dock.h"
 
 #include <QListWidget>
+#include <QSignalBlocker>
 #include <QSplitter>
 
 #include "flightsim/instruments/plot_variables.h"
@@ -12,13 +13,13 @@ PlotDock::PlotDock(QWidget* parent) : QDockWidget("Live plots", parent) {
   setObjectName("live_plots");  // for QMainWindow::saveState
   auto* split = new QSplitter(Qt::Horizontal, this);
   list_ = new QListWidget(split);
-  for (const PlotVariable& v : plot_variables()) {
-    auto* item = new QListWidgetItem(QString::fromUtf8(v.name.data(), int(v.name.size())) + " [" +
-                                     QString::fromUtf8(v.unit.data(), int(v.unit.size())) + "]", list_);
+  chart_ = new StripChart(split);
+  for (std::size_t i = 0; i < plot_variables().size(); ++i) {
+    auto* item = new QListWidgetItem(list_);
+    item->setText(item_text(i));
     item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
     item->setCheckState(Qt::Unchecked);
   }
-  chart_ = new StripChart(split);
   split->setStretchFactor(1, 3);
   setWidget(split);
   QObject::connect(list_, &QListWidget::itemChanged, this, [this](QListWidgetItem*) {
@@ -27,6 +28,19 @@ PlotDock::PlotDock(QWidget* parent) : QDockWidget("Live plots", parent) {
       if (list_->item(i)->checkState() == Qt::Checked) on.push_back(std::size_t(i));
     chart_->set_selected(std::move(on));
   });
+}
+
+QString PlotDock::item_text(std::size_t i) const {
+  const PlotVariable& v = plot_variables()[i];
+  const std::string_view unit = display_unit(v, chart_->units()).symbol;
+  return QString::fromUtf8(v.name.data(), qsizetype(v.name.size())) + " [" +
+         QString::fromUtf8(unit.data(), qsizetype(unit.size())) + "]";
+}
+
+void PlotDock::set_units(PlotUnits units) {
+  chart_->set_units(units);
+  const QSignalBlocker quiet(list_);  // a new text is not a new choice of variables
+  for (int i = 0; i < list_->count(); ++i) list_->item(i)->setText(item_text(std::size_t(i)));
 }
 
 void PlotDock::add_snapshot(const fdm::rt::Snapshot& snapshot) {

@@ -7,7 +7,10 @@ namespace flightsim::instruments {
 namespace {
 
 using S = fdm::rt::Snapshot;
+using Q = Quantity;
+// Exact by definition: the nautical mile is 1852 m, the international foot 0.3048 m.
 constexpr double kKt = 3600.0 / 1852.0;       // per m/s
+constexpr double kKmh = 3.6;                  // per m/s
 constexpr double kFt = 1.0 / 0.3048;          // per m
 constexpr double kFpm = 60.0 / 0.3048;        // ft/min per m/s
 constexpr double kInHg = 1.0 / 3386.389;      // per Pa
@@ -15,13 +18,13 @@ constexpr double kG = 1.0 / 9.80665;          // g per m/s2
 
 // Captureless lambdas convert to the function pointers of the table.
 const std::array kVariables{
-    PlotVariable{"indicated airspeed", "kt", [](const S& s) { return s.instruments.indicated_airspeed_mps * kKt; }},
-    PlotVariable{"true airspeed", "kt", [](const S& s) { return s.instruments.true_airspeed_mps * kKt; }},
-    PlotVariable{"ground speed", "kt", [](const S& s) { return std::hypot(s.sample.vn_mps, s.sample.ve_mps) * kKt; }},
+    PlotVariable{"indicated airspeed", "m/s", [](const S& s) { return s.instruments.indicated_airspeed_mps; }, Q::Speed},
+    PlotVariable{"true airspeed", "m/s", [](const S& s) { return s.instruments.true_airspeed_mps; }, Q::Speed},
+    PlotVariable{"ground speed", "m/s", [](const S& s) { return std::hypot(s.sample.vn_mps, s.sample.ve_mps); }, Q::Speed},
     PlotVariable{"mach", "-", [](const S& s) { return s.sample.mach; }},
-    PlotVariable{"pressure altitude", "ft", [](const S& s) { return s.instruments.pressure_altitude_m * kFt; }},
-    PlotVariable{"geodetic altitude", "ft", [](const S& s) { return s.sample.altitude_m * kFt; }},
-    PlotVariable{"vertical speed", "ft/min", [](const S& s) { return s.instruments.vertical_speed_mps * kFpm; }},
+    PlotVariable{"pressure altitude", "m", [](const S& s) { return s.instruments.pressure_altitude_m; }, Q::Altitude},
+    PlotVariable{"geodetic altitude", "m", [](const S& s) { return s.sample.altitude_m; }, Q::Altitude},
+    PlotVariable{"vertical speed", "m/s", [](const S& s) { return s.instruments.vertical_speed_mps; }, Q::VerticalSpeed},
     PlotVariable{"alpha", "deg", [](const S& s) { return s.sample.alpha_deg; }},
     PlotVariable{"beta", "deg", [](const S& s) { return s.sample.beta_deg; }},
     PlotVariable{"roll", "deg", [](const S& s) { return s.sample.roll_deg; }},
@@ -54,6 +57,17 @@ const std::array kVariables{
 };
 
 }  // namespace
+
+DisplayUnit display_unit(const PlotVariable& v, PlotUnits units) {
+  const bool metric = units == PlotUnits::Metric;
+  switch (v.quantity) {
+    case Q::Speed: return metric ? DisplayUnit{kKmh, "km/h"} : DisplayUnit{kKt, "kt"};
+    case Q::Altitude: return metric ? DisplayUnit{1.0, "m"} : DisplayUnit{kFt, "ft"};
+    case Q::VerticalSpeed: return metric ? DisplayUnit{1.0, "m/s"} : DisplayUnit{kFpm, "ft/min"};
+    case Q::Other: break;
+  }
+  return {1.0, v.unit};
+}
 
 std::span<const PlotVariable> plot_variables() { return kVariables; }
 

@@ -20,7 +20,24 @@ double nice_step(double span, int n) {
   return 10.0 * p10;
 }
 
+QString qstr(std::string_view s) { return QString::fromUtf8(s.data(), qsizetype(s.size())); }
+
+constexpr double kAxisWidth = 62;  // the unit, turned along the axis, and the tick labels
+
 }  // namespace
+
+LaneAxis lane_axis(const PlotHistory& history, std::size_t variable, PlotUnits units) {
+  const DisplayUnit unit = display_unit(plot_variables()[variable], units);
+  double lo = INFINITY, hi = -INFINITY;
+  for (std::size_t i = 0; i < history.size(); ++i) {
+    const double v = history.value(i, variable) * unit.per_read_unit;
+    if (std::isfinite(v)) { lo = std::min(lo, v); hi = std::max(hi, v); }
+  }
+  if (!(lo <= hi)) return {INFINITY, -INFINITY, 1.0, unit};
+  const double pad = std::max((hi - lo) * 0.08, std::max(std::abs(hi), 1.0) * 1e-3);
+  lo -= pad; hi += pad;
+  return {lo, hi, nice_step(hi - lo, 3), unit};
+}
 
 StripChart::StripChart(QWidget* parent) : QWidget(parent) { setMinimumSize(240, 120); }
 
@@ -29,34 +46,40 @@ void StripChart::set_selected(std::vector<std::size_t> variables) {
   update();
 }
 
+void StripChart::set_units(PlotUnits units) {
+  units_ = units;
+  update();
+}
+
 void StripChart::draw_lane(QPainter& p, QRectF lane, std::size_t variable, const QColor& color) const {
   const PlotVariable& var = plot_variables()[variable];
   const double t1 = history_.latest_time(), t0 = t1 - PlotHistory::kWindow_s;
-  const QRectF plot = lane.adjusted(52, 18, -6, -4);  // room for the name and value above
+  const QRectF plot = lane.adjusted(kAxisWidth, 18, -6, -4);  // room for the name and value above
   p.setPen(QColor(70, 70, 74));
   p.setBrush(QColor(22, 22, 24));
   p.drawRect(plot);
   const std::size_t n = history_.size();
-  double lo = INFINITY, hi = -INFINITY;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double v = history_.value(i, variable);
-    if (std::isfinite(v)) { lo = std::min(lo, v); hi = std::max(hi, v); }
-  }
-  const QString latest = n ? QString::number(history_.value(n - 1, variable), 'g', 5) : QString("-");
+  const LaneAxis axis = lane_axis(history_, variable, units_);
+  const double k = axis.unit.per_read_unit;
+  const QString latest = n ? QString::number(history_.value(n - 1, variable) * k, 'g', 5) : QString("-");
   p.setPen(color);
   p.drawText(lane.adjusted(4, 0, 0, 0).topLeft() + QPointF(0, 13),
-             QString::fromUtf8(var.name.data(), int(var.name.size())) + " [" +
-                 QString::fromUtf8(var.unit.data(), int(var.unit.size())) + "]  " + latest);
-  if (!(lo <= hi)) return;
-  const double pad = std::max((hi - lo) * 0.08, std::max(std::abs(hi), 1.0) * 1e-3);
-  lo -= pad; hi += pad;
+             qstr(var.name) + " [" + qstr(axis.unit.symbol) + "]  " + latest);
+  // The axis's unit, read bottom to top beside the tick labels.
+  p.save();
+  p.translate(lane.left() + 12, plot.center().y());
+  p.rotate(-90);
+  p.drawText(QRectF(-plot.height() / 2, -11, plot.height(), 13), Qt::AlignCenter, qstr(axis.unit.symbol));
+  p.restore();
+  if (!(axis.lo <= axis.hi)) return;
+  const double lo = axis.lo, hi = axis.hi;
   const auto y_of = [&](double v) { return plot.bottom() - (v - lo) / (hi - lo) * plot.height(); };
-  const double step = nice_step(hi - lo, 3);
   p.setPen(QColor(55, 55, 60));
-  for (double g = std::ceil(lo / step) * step; g <= hi; g += step) {
+  for (double g = std::ceil(lo / axis.step) * axis.step; g <= hi; g += axis.step) {
     p.drawLine(QPointF(plot.left(), y_of(g)), QPointF(plot.right(), y_of(g)));
     p.setPen(QColor(160, 160, 160));
-    p.drawText(QRectF(lane.left(), y_of(g) - 7, 48, 14), Qt::AlignRight | Qt::AlignVCenter, QString::number(g, 'g', 4));
+    p.drawText(QRectF(lane.left() + 14, y_of(g) - 7, kAxisWidth - 18, 14), Qt::AlignRight | Qt::AlignVCenter,
+               QString::number(g, 'g', 4));
     p.setPen(QColor(55, 55, 60));
   }
   // Min-max per pixel column: the trace keeps its peaks however many samples share a column.
@@ -70,7 +93,7 @@ void StripChart::draw_lane(QPainter& p, QRectF lane, std::size_t variable, const
     trace << QPointF(x, y_of(cmin)) << QPointF(x, y_of(cmax));
   };
   for (std::size_t i = 0; i < n; ++i) {
-    const double t = history_.time(i), v = history_.value(i, variable);
+    const double t = history_.time(i), v = history_.value(i, variable) * k;
     if (t < t0 || !std::isfinite(v)) continue;
     const int c = std::clamp(int((t - t0) / PlotHistory::kWindow_s * columns), 0, columns - 1);
     if (c != col) { flush(); col = c; cmin = cmax = v; }
@@ -96,7 +119,7 @@ void StripChart::paintEvent(QPaintEvent*) {
   for (std::size_t i = 0; i < selected_.size(); ++i)
     draw_lane(p, QRectF(0, i * h, width(), h), selected_[i], kColors[i % std::size(kColors)]);
   // The time axis, shared by the lanes: seconds before the latest sample, every 10 s.
-  const QRectF plot(52, 0, width() - 58, height());
+  const QRectF plot(kAxisWidth, 0, width() - kAxisWidth - 6, height());
   p.setPen(QColor(150, 150, 150));
   for (int ago = 0; ago <= int(PlotHistory::kWindow_s); ago += 10) {
     const double x = plot.right() - ago / PlotHistory::kWindow_s * plot.width();

@@ -62,4 +62,14 @@ void PanelHost::clear_plots() {
 #endif
 }
 
+void PanelHost::set_units(Units u) {
+#ifdef FLIGHTSIM_HAVE_INSTRUMENTS
+  if (plot_dock_)
+    static_cast<instruments::PlotDock*>(plot_dock_)
+        ->set_units(u == Units::Metric ? instruments::PlotUnits::Metric : instruments::PlotUnits::Aviation);
+#else
+  (void)u;
+#endif
+}
+
 }  // namespace flightsim::window

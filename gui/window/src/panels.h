@@ -6,6 +6,7 @@
 #include <QString>
 
 #include "fdm/rt/snapshot.h"
+#include "flightsim/window/units.h"
 
 class QDockWidget;
 class QMainWindow;
@@ -22,6 +23,8 @@ class PanelHost {
   /// At display rate: the panel always, the plots when the snapshot is new.
   void show(const fdm::rt::Snapshot& s, bool is_new);
   void clear_plots();
+  /// The plots' axes in the window's units (View > Units).
+  void set_units(Units u);
 
   QDockWidget* panel_dock() const { return panel_dock_; }
   QDockWidget* plot_dock() const { return plot_dock_; }  // null without gui/instruments

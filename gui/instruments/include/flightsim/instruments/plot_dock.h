@@ -9,6 +9,7 @@
 class QListWidget;
 
 #include "fdm/rt/snapshot.h"
+#include "flightsim/instruments/plot_variables.h"
 
 namespace flightsim::instruments {
 
@@ -23,6 +24,10 @@ class PlotDock : public QDockWidget {
 
   /// Ticks (or unticks) a variable by name (plot_variables.h); false if there is none of that name.
   bool select(std::string_view name, bool on = true);
+  /// The units of the list and the charts (the window's View > Units).
+  void set_units(PlotUnits units);
+  /// The list's text for variable i: "indicated airspeed [kt]".
+  QString item_text(std::size_t i) const;
   StripChart& chart() { return *chart_; }
 
  private:
