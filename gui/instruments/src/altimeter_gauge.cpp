@@ -65,7 +65,7 @@ void AltimeterGauge::draw_window(QPainter& p) const {
   paint::text(p, {57, 16}, spec_.setting_in_hPa ? "hPa" : "inHg", 7, paint::ink_color());
 }
 
-void AltimeterGauge::draw(QPainter& p) const {
+void AltimeterGauge::draw_static(QPainter& p) const {
   paint::face(p);
   DialScale dial;
   dial.min = 0.0; dial.max = 10.0; dial.sweep_deg = 360.0;
@@ -73,8 +73,7 @@ void AltimeterGauge::draw(QPainter& p) const {
   paint::ticks(p, dial, 90, 66, 17);
   paint::text(p, {0, -36}, QString::fromStdString(spec_.title.empty() ? "ALT" : spec_.title), 10, paint::ink_color(), true);
   paint::text(p, {0, -24}, "100 FEET", 7, paint::ink_color());
-  draw_window(p);
-  // The knob, at 7 o'clock on the case.
+  // The knob, at 7 o'clock on the case (clear of the window at 3 o'clock).
   p.setPen(QPen(QColor(20, 20, 20), 1.0));
   p.setBrush(QColor(70, 70, 74));
   p.drawEllipse(knob_centre(), 13, 13);
@@ -82,6 +81,10 @@ void AltimeterGauge::draw(QPainter& p) const {
     p.setPen(QPen(QColor(120, 120, 125), 1.2));
     p.drawLine(knob_centre() + paint::polar(9, i * 30.0), knob_centre() + paint::polar(13, i * 30.0));
   }
+}
+
+void AltimeterGauge::draw(QPainter& p) const {
+  draw_window(p);  // the pressure setting changes with the knob
   // 10 000 ft: a thin needle to the rim ending in a triangle; 1000 ft: short and wide; 100 ft: long.
   const double a10k = ten_thousands_deg(altitude_ft_);
   paint::needle(p, a10k, 88, 2.2, paint::ink_color());

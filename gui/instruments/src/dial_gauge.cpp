@@ -20,13 +20,16 @@ void DialGauge::set_values(const std::vector<double>& values) {
   update();
 }
 
-void DialGauge::draw(QPainter& p) const {
+void DialGauge::draw_static(QPainter& p) const {
   paint::face(p);
   const DialScale& s = spec_.scale;
   paint::arcs(p, s, 82, 90);
   paint::ticks(p, s, 90, 64, 15);
   paint::text(p, {0, -34}, QString::fromStdString(spec_.title), 10, paint::ink_color(), true);
   paint::text(p, {0, 34}, QString::fromStdString(s.unit_text), 9, paint::ink_color());
+}
+
+void DialGauge::draw(QPainter& p) const {
   for (std::size_t i = 0; i < needles_.size(); ++i) {
     const Needle& n = needles_[i];
     const double a = needle_angle_deg(i);

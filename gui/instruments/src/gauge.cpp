@@ -32,16 +32,46 @@ void Gauge::show_value(double& shown, double value, double tolerance) {
   update();
 }
 
-void Gauge::paintEvent(QPaintEvent*) {
-  QPainter p(this);
-  p.fillRect(rect(), palette().color(QPalette::Window));
+namespace {
+
+void antialias(QPainter& p) {
   p.setRenderHint(QPainter::Antialiasing, true);
   p.setRenderHint(QPainter::TextAntialiasing, true);
+}
+
+}  // namespace
+
+void Gauge::cache_static() {
+  const qreal ratio = devicePixelRatioF();
+  const QSize pixels = (QSizeF(size()) * ratio).toSize();
+  if (face_.size() == pixels && face_.devicePixelRatio() == ratio) return;
+  face_ = QPixmap(pixels);
+  face_.setDevicePixelRatio(ratio);
+  face_.fill(palette().color(QPalette::Window));
+  bezel_ = QPixmap(pixels);
+  bezel_.setDevicePixelRatio(ratio);
+  bezel_.fill(Qt::transparent);
+  QPainter f(&face_);
+  antialias(f);
+  f.setTransform(face_transform());
+  draw_static(f);
+  QPainter b(&bezel_);
+  antialias(b);
+  b.setTransform(face_transform());
+  paint::bezel(b);
+}
+
+void Gauge::paintEvent(QPaintEvent*) {
+  cache_static();
+  QPainter p(this);
+  p.drawPixmap(0, 0, face_);
+  antialias(p);
   p.setTransform(face_transform());
   p.save();
   draw(p);
   p.restore();
-  paint::bezel(p);
+  p.resetTransform();
+  p.drawPixmap(0, 0, bezel_);
 }
 
 }  // namespace flightsim::instruments

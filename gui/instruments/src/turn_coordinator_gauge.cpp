@@ -55,7 +55,7 @@ void TurnCoordinatorGauge::draw_ball(QPainter& p) const {
   p.drawEllipse(ball, 6.2, 6.2);
 }
 
-void TurnCoordinatorGauge::draw(QPainter& p) const {
+void TurnCoordinatorGauge::draw_static(QPainter& p) const {
   paint::face(p);
   // Level and standard-rate marks (L, R).
   p.setPen(QPen(paint::ink_color(), 3.0, Qt::SolidLine, Qt::FlatCap));
@@ -66,6 +66,9 @@ void TurnCoordinatorGauge::draw(QPainter& p) const {
               paint::ink_color(), true);
   paint::text(p, {0, 36}, "2 MIN.", 9, paint::ink_color(), true);
   paint::text(p, {0, 78}, "NO PITCH INFORMATION", 5.5, paint::ink_color());
+}
+
+void TurnCoordinatorGauge::draw(QPainter& p) const {
   draw_ball(p);
   // The aircraft seen from behind, banked by the gyro's reading.
   const double bank = std::clamp(turn_dps_ / kStandardRate_dps * kMarkBank_deg, -kMaxBank_deg, kMaxBank_deg);

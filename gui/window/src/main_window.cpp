@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include <sys/resource.h>
+
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
@@ -38,6 +40,14 @@ QLabel* status_label(QStatusBar* bar, const char* name, bool permanent = true) {
   if (permanent) bar->addPermanentWidget(l);
   else bar->addWidget(l);
   return l;
+}
+
+// CPU time of the whole process (GUI, FDM, input and recorder threads, the GL driver's threads).
+double process_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  const auto s = [](timeval t) { return static_cast<double>(t.tv_sec) + t.tv_usec * 1e-6; };
+  return s(u.ru_utime) + s(u.ru_stime);
 }
 
 }  // namespace
@@ -83,6 +93,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
     QTimer::singleShot(2000, this, [this] {  // after the warm-up (shaders, first frames)
       bench_frames0_ = view_->frames();
       bench_t0_ = wall_.elapsed() * 1e-3;
+      bench_cpu0_s_ = process_cpu_s();
     });
     QTimer::singleShot(static_cast<int>((2.0 + options_.benchmark_s) * 1000), this, [this] { finish_benchmark(); });
   }
@@ -433,16 +444,22 @@ void MainWindow::save_settings() {
 void MainWindow::set_units(Units u) {
   units_ = u;
   view_->set_units(u);
+  panels_->set_units(u);
   if (QAction* a = action(u == Units::Metric ? "action_units_metric" : "action_units_aviation")) a->setChecked(true);
   if (const fdm::rt::SnapshotSource* src = source()) air_label_->setText(QString::fromStdString(air_data_text(src->snapshot(), u)));
 }
 
 void MainWindow::finish_benchmark() {
   const double t = wall_.elapsed() * 1e-3 - bench_t0_;
-  const double fps = t > 0 ? (view_->frames() - bench_frames0_) / t : 0.0;
+  const std::uint64_t frames = view_->frames() - bench_frames0_;
+  const double fps = t > 0 ? frames / t : 0.0;
+  const double cpu_s = process_cpu_s() - bench_cpu0_s_;
   std::printf("window     %dx%d, %.1f s measured after a 2 s warm-up\n", width(), height(), t);
   std::printf("start      first frame %.2f s after the window was created\n", first_frame_s_);
-  std::printf("frames     %.1f fps (%llu frames)\n", fps, static_cast<unsigned long long>(view_->frames() - bench_frames0_));
+  std::printf("frames     %.1f fps (%llu frames)\n", fps, static_cast<unsigned long long>(frames));
+  // Process CPU per frame depends far less on the machine's load than the frame rate does.
+  std::printf("cpu        %.1f ms per frame (%.0f %% of one core)\n", frames ? cpu_s / frames * 1e3 : 0.0,
+              t > 0 ? 100.0 * cpu_s / t : 0.0);
   if (const fdm::rt::SnapshotSource* src = source()) {
     const fdm::rt::Snapshot s = src->snapshot();
     const fdm::rt::Telemetry& tm = s.telemetry;

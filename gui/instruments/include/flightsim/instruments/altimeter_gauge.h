@@ -30,6 +30,7 @@ class AltimeterGauge : public Gauge {
   static QPointF knob_centre() { return {-62, 62}; }
 
  protected:
+  void draw_static(QPainter& p) const override;
   void draw(QPainter& p) const override;
   void wheelEvent(QWheelEvent* e) override;
   void mousePressEvent(QMouseEvent* e) override;

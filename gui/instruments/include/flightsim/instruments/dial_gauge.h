@@ -26,6 +26,7 @@ class DialGauge : public Gauge {
   double needle_angle_deg(std::size_t i) const { return spec_.scale.angle_deg(values_.at(i)); }
 
  protected:
+  void draw_static(QPainter& p) const override;
   void draw(QPainter& p) const override;
 
  private:

@@ -2,6 +2,7 @@
 // The base of every instrument widget: a square face drawn with QPainter in face coordinates
 // (radius 100 around the centre, y down, angles clockwise from 12 o'clock), scaled to the widget,
 // so it is crisp at any size and needs no OpenGL.
+#include <QPixmap>
 #include <QWidget>
 
 #include "flightsim/instruments/panel_dynamics.h"
@@ -31,8 +32,17 @@ class Gauge : public QWidget {
 
  protected:
   void paintEvent(QPaintEvent*) override;
-  /// Draws the face in face coordinates (the bezel is drawn after it, on top).
+  /// Draws what does not move (the face, its scale and printing) in face coordinates. It is
+  /// drawn once per widget size into a pixmap that each repaint copies: text and tick marks are
+  /// most of a gauge's painting, and at display rate only its needles move.
+  virtual void draw_static(QPainter&) const {}
+  /// Draws what moves, over the static face (the bezel is drawn after it, on top).
   virtual void draw(QPainter& p) const = 0;
+
+ private:
+  /// The pixmaps of the static face and of the bezel, at the widget's size and pixel ratio.
+  void cache_static();
+  QPixmap face_, bezel_;
 };
 
 }  // namespace flightsim::instruments

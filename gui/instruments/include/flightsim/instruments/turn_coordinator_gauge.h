@@ -16,6 +16,7 @@ class TurnCoordinatorGauge : public Gauge {
   static constexpr double kMaxBank_deg = 40.0;   // its stop
 
  protected:
+  void draw_static(QPainter& p) const override;
   void draw(QPainter& p) const override;
 
  private:

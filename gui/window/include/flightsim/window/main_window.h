@@ -118,7 +118,7 @@ class MainWindow : public QMainWindow {
   double autostart_until_s_ = 0.0;
   // Benchmark: frames and time after the warm-up.
   std::uint64_t bench_frames0_ = 0;
-  double bench_t0_ = 0.0;
+  double bench_t0_ = 0.0, bench_cpu0_s_ = 0.0;  // process CPU (all threads) at the warm-up's end
 };
 
 }  // namespace flightsim::window
