@@ -10,9 +10,12 @@ gtest_discover_tests(window_core_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS
 
 find_package(Qt6 REQUIRED COMPONENTS Test)
 find_package(SDL2 REQUIRED)
-add_executable(window_tests test_window.cpp test_window_replay.cpp test_window_settings.cpp window_fixture.cpp)
+add_executable(window_tests test_window.cpp test_window_replay.cpp test_window_settings.cpp test_new_flight_dialog.cpp
+                            test_window_keys.cpp window_fixture.cpp)
+# The keys test reads the README's table of the window's keys.
+target_compile_definitions(window_tests PRIVATE FLIGHTSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_include_directories(window_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/input)  # virtual_device.h
-target_link_libraries(window_tests PRIVATE flightsim_window Qt6::Test SDL2::SDL2 GTest::gtest flightsim_options)
+target_link_libraries(window_tests PRIVATE flightsim_window flightsim_paths Qt6::Test SDL2::SDL2 GTest::gtest flightsim_options)
 set_target_properties(window_tests PROPERTIES CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh)
 # Mesa (llvmpipe, GLX), fontconfig and Qt's platform plugin keep global state they never free.
 gtest_discover_tests(window_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "window" TIMEOUT 120 RUN_SERIAL TRUE

@@ -28,6 +28,10 @@ TEST(Units, TheStatusBarSaysTheAirDataInTheChosenUnits) {
   s.instruments.vertical_speed_mps = -2.54;     // -500 ft/min
   EXPECT_EQ(air_data_text(s, Units::Aviation), "IAS 97 kt · 2000 ft · VS -500 ft/min");
   EXPECT_EQ(air_data_text(s, Units::Metric), "IAS 180 km/h · 610 m · VS -2.5 m/s");
+  // Standing on the runway the vertical speed jitters around zero: never "-0".
+  s.instruments.vertical_speed_mps = -1e-4;  // -0.02 ft/min
+  EXPECT_EQ(air_data_text(s, Units::Aviation), "IAS 97 kt · 2000 ft · VS +0 ft/min");
+  EXPECT_EQ(air_data_text(s, Units::Metric), "IAS 180 km/h · 610 m · VS +0.0 m/s");
 }
 
 TEST(Units, NamesForTheSettingsRoundTripAndAnythingElseIsRefused) {

@@ -35,10 +35,14 @@ constexpr const char* kKeys =
     "<tr><td><b>s</b> (held)</td><td>starter (a new flight starts the engine by itself)</td></tr>"
     "<tr><td><b>v</b></td><td>next view</td></tr>"
     "<tr><td><b>a / Shift+A</b></td><td>time faster / slower</td></tr>"
-    "<tr><td><b>P</b>, <b>Shift+Esc</b>, <b>Ctrl+R</b></td><td>pause, reset, record</td></tr>"
-    "<tr><td><b>Ctrl+1..4</b>, <b>Ctrl+H</b></td><td>cockpit, chase, orbit, tower view; HUD</td></tr>"
-    "<tr><td><b>Ctrl+N</b>, <b>Ctrl+O</b></td><td>new flight, open a recording</td></tr>"
+    "<tr><td><b>P</b>, <b>Shift+Esc</b></td><td>pause, reset</td></tr>"
+    "<tr><td><b>Ctrl+N</b>, <b>Ctrl+Q</b></td><td>new flight, quit</td></tr>"
+    "<tr><td><b>Ctrl+1</b>, <b>Ctrl+2</b>, <b>Ctrl+3</b>, <b>Ctrl+4</b></td><td>cockpit, chase, orbit, tower view</td></tr>"
+    "<tr><td><b>Ctrl+H</b>, <b>Ctrl+I</b>, <b>Ctrl+L</b>, <b>F11</b></td><td>HUD, instrument panel, live plots, full screen</td></tr>"
+    "<tr><td>View &gt; Units</td><td>knots, feet, ft/min or km/h, metres, m/s</td></tr>"
+    "<tr><td><b>Ctrl+R</b>, <b>Ctrl+O</b></td><td>record / stop, open a recording</td></tr>"
     "<tr><td><b>Ctrl+T</b></td><td>take control: fly on from the replayed moment</td></tr>"
+    "<tr><td><b>F1</b></td><td>these keys</td></tr>"
     "<tr><td>mouse drag, wheel</td><td>look around (cockpit), move the camera (orbit); zoom</td></tr>"
     "</table>";
 

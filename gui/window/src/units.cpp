@@ -36,9 +36,12 @@ std::string air_data_text(const fdm::rt::Snapshot& s, Units u) {
               vs = vertical_speed(in.vertical_speed_mps, u);
   // A metric climb rate needs its tenths (1 m/s is 200 ft/min); feet per minute do not.
   const int vs_digits = u == Units::Metric ? 1 : 0;
+  // Rounded first, so that a sink too small to show reads "+0", not "-0" (-0.0 + 0.0 is +0.0).
+  const double scale = u == Units::Metric ? 10.0 : 1.0;
+  const double vs_rounded = std::round(vs.value * scale) / scale + 0.0;
   char buf[96];
   std::snprintf(buf, sizeof buf, "IAS %.0f %s · %.0f %s · VS %+.*f %s", v.value, v.unit, h.value, h.unit, vs_digits,
-                vs.value, vs.unit);
+                vs_rounded, vs.unit);
   return buf;
 }
 
