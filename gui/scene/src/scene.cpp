@@ -7,6 +7,7 @@
 #include "scene/airfield_model.h"
 #include "scene/airfield_objects.h"
 #include "scene/noise_texture.h"
+#include "scene/runway_lights.h"
 #include "scene/sun.h"
 #include "scene/terrain_mesh.h"
 
@@ -84,6 +85,8 @@ Scene::Scene(const SceneOptions& o)
     trees->getOrCreateStateSet()->setAttributeAndModes(new osg::CullFace(osg::CullFace::BACK));
     objects->addChild(trees.get());
   }
+  runway_lights_ = make_runway_lights(*terrain_, frame_);
+  objects->addChild(runway_lights_.get());
   vehicle_ = new osg::Group;
   vehicle_->setName("vehicle");
   vehicle_->getOrCreateStateSet()->addUniform(new osg::Uniform("u_shininess", 1.0f));
@@ -132,6 +135,7 @@ void Scene::set_light(const osg::Vec3d& sun_enu, const osg::Matrixd& view, doubl
   horizon_away_->set(L.horizon_away);
   ground_haze_->set(L.ground_haze);
   night_->set(L.night);
+  runway_lights_->setValue(0, L.night > 0.0f);  // on from about 1 deg of sun elevation down
   // Koschmieder: the visibility is where the contrast has fallen to 2 %, exp(-3.912).
   fog_density_->set(static_cast<float>(3.912 / visibility_m));
 }

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include <osg/Group>
+#include <osg/Switch>
 #include <osg/Uniform>
 
 #include "fdm/heightfield_terrain.h"
@@ -86,6 +87,7 @@ class Scene {
   CockpitVisual seat_;
   std::unique_ptr<CockpitPanel> panel_;
   osg::ref_ptr<osg::MatrixTransform> cockpit_;   // the panel, placed in body axes
+  osg::ref_ptr<osg::Switch> runway_lights_;      // on at dusk
   osg::Vec3d tower_eye_;
   osg::ref_ptr<osg::Uniform> sun_world_, sun_eye_, up_eye_, sun_colour_, ambient_, zenith_, horizon_sun_,
       horizon_away_, ground_haze_, fog_density_, night_;
