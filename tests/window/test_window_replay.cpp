@@ -72,6 +72,26 @@ double distance_m(const fdm::rt::Snapshot& a, const fdm::rt::Snapshot& b) {
 
 double speed_mps(const fdm::rt::Snapshot& s) { return std::hypot(s.sample.vn_mps, s.sample.ve_mps, s.sample.vd_mps); }
 
+// An R44 flight replays as the R44: its panel (the dual tachometer, not the C172's), its name in
+// the title; the scene is given the same folder (Scene::set_aircraft, tested in tests/scene).
+TEST_F(WindowTest, AReplayShowsTheRecordingsAircraft) {
+  window::MainWindow& w = open();
+  window::FlightSetup r44;
+  r44.aircraft = "r44";
+  ASSERT_TRUE(w.fly(r44));
+  ASSERT_TRUE(wait_until([&] { return w.session()->runtime().snapshot().time_s > 1.0; }, 10000));
+  const std::filesystem::path file = w.session()->recording_file();
+  w.action("action_record")->trigger();  // stop: the file is closed
+  ASSERT_TRUE(w.fly(window::FlightSetup{}));  // the C172 flies between
+  ASSERT_NE(w.panel()->findChild<QWidget*>("airspeed"), nullptr);
+  ASSERT_EQ(w.panel()->findChild<QWidget*>("dual_tachometer"), nullptr);
+
+  ASSERT_TRUE(w.open_replay(file));
+  QTest::qWait(100);  // the old panel is deleted later
+  EXPECT_NE(w.panel()->findChild<QWidget*>("dual_tachometer"), nullptr) << "the replay shows the C172's panel";
+  EXPECT_NE(w.panel()->findChild<QWidget*>("warning_light"), nullptr);
+}
+
 TEST_F(WindowTest, TakingControlFromAReplayFliesOnFromTheReplayedMoment) {
   window::MainWindow& w = open();
   ASSERT_TRUE(w.fly(window::final_approach("c172", "27")));

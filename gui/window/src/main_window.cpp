@@ -188,7 +188,13 @@ bool MainWindow::open_replay(const std::filesystem::path& file) {
   addDockWidget(Qt::BottomDockWidgetArea, replay_dock_);
   connect(replay_bar_, &ReplayBar::moved, this, [this] { panels_->clear_plots(); });
   connect(replay_bar_, &ReplayBar::take_control, this, [this] { take_control(); }, Qt::QueuedConnection);
-  show_aircraft(std::filesystem::path(recording_->header.vehicle_file).parent_path());
+  // The recording's own aircraft (its header's vehicle file, from here or beside the recording);
+  // when it is in neither place, the default aircraft, and the status bar says so.
+  const auto folder = fdm::record::aircraft_folder(recording_->header, file);
+  if (!folder)
+    statusBar()->showMessage(QString::fromStdString("The recording's aircraft (" + recording_->header.vehicle_file +
+                                                    ") was not found: the default aircraft is shown"), 15000);
+  show_aircraft(folder ? *folder : data_dir_ / "aircraft" / FlightSetup{}.aircraft);
   panels_->clear_plots();
   fault_box_->hide();
   player_->play();

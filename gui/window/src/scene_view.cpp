@@ -147,8 +147,7 @@ void SceneView::mouseMoveEvent(QMouseEvent* e) {
   drag_ = e->position().toPoint();
   scene::ViewParameters& v = request_.view_parameters;
   if (request_.view == scene::View::Cockpit) {
-    v.cockpit_yaw_deg = std::clamp(v.cockpit_yaw_deg + d.x() * 0.3, -160.0, 160.0);
-    v.cockpit_pitch_deg = std::clamp(v.cockpit_pitch_deg - d.y() * 0.3, -60.0, 60.0);
+    scene::pan_head(v, d.x() * 0.3, -d.y() * 0.3);  // the scene's reach of the neck; 0.3 deg per pixel
   } else {
     v.orbit_azimuth_deg = std::fmod(v.orbit_azimuth_deg + d.x() * 0.4 + 360.0, 360.0);
     v.orbit_elevation_deg = std::clamp(v.orbit_elevation_deg + d.y() * 0.3, -5.0, 85.0);

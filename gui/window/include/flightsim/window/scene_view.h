@@ -34,6 +34,8 @@ class SceneView : public QOpenGLWidget {
   const fdm::rt::Snapshot& snapshot() const { return snapshot_; }
   void set_view(scene::View v);
   scene::View view() const { return request_.view; }
+  /// The cameras' settings: the head's turn in the cockpit (the mouse pans it), the chase and orbit distances.
+  const scene::ViewParameters& view_parameters() const { return request_.view_parameters; }
   void set_hud(bool on);
   bool hud() const { return hud_; }
   /// The HUD's units.
