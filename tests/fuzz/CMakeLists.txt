@@ -43,3 +43,25 @@ foreach(t IN LISTS FLIGHTSIM_FUZZ_TARGETS)
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer,${_fuzz_san})
   endif()
 endforeach()
+
+# The scene's visual.xml reader (gui/scene): its one source compiled into the target, so that it
+# is instrumented with the target and the rest of the scene (OSG) is not linked. Not under
+# FLIGHTSIM_HEADLESS, which builds no scene.
+if(TARGET flightsim_scene)
+  set(_visual_sources fuzz_visual.cpp ${PROJECT_SOURCE_DIR}/gui/scene/src/aircraft_visual.cpp)
+  add_executable(replay_visual ${_visual_sources} replay_main.cpp)
+  target_include_directories(replay_visual PRIVATE ${PROJECT_SOURCE_DIR}/gui/scene/include)
+  target_link_libraries(replay_visual PRIVATE fdm flightsim_osg tinyxml2::tinyxml2 flightsim_options)
+  add_test(NAME fuzz_replay_visual COMMAND replay_visual ${CMAKE_CURRENT_SOURCE_DIR}/corpus/visual)
+  set_tests_properties(fuzz_replay_visual PROPERTIES LABELS "fuzz" TIMEOUT 300)
+  if(FLIGHTSIM_FUZZ)
+    target_compile_options(replay_visual PRIVATE -fsanitize=${_fuzz_san} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+    target_link_options(replay_visual PRIVATE -fsanitize=${_fuzz_san})
+    add_executable(fuzz_visual ${_visual_sources})
+    target_include_directories(fuzz_visual PRIVATE ${PROJECT_SOURCE_DIR}/gui/scene/include)
+    target_link_libraries(fuzz_visual PRIVATE fdm flightsim_osg tinyxml2::tinyxml2 flightsim_options)
+    target_compile_options(fuzz_visual PRIVATE -fsanitize=fuzzer,${_fuzz_san} -fno-omit-frame-pointer
+                           -fno-sanitize-recover=all)
+    target_link_options(fuzz_visual PRIVATE -fsanitize=fuzzer,${_fuzz_san})
+  endif()
+endif()
