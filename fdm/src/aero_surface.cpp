@@ -12,7 +12,6 @@ LocalFlow local_flow(const FlightConditions& c, const Eigen::Vector3d& r_body_m)
   f.vel_body_mps = c.vel_air_body_mps + c.omega_air_body_rps.cross(r_body_m);  // (2.50)
   f.speed_mps = f.vel_body_mps.norm();
   f.dynamic_pressure_Pa = 0.5 * c.air.density_kg_m3 * f.speed_mps * f.speed_mps;
-  f.angles = aero_angles(f.vel_body_mps);
   const double u = f.vel_body_mps.x(), v = f.vel_body_mps.y(), w = f.vel_body_mps.z();
   const double v_xz = std::sqrt(u * u + w * w);
   if (v_xz > 0.0) {
@@ -24,6 +23,19 @@ LocalFlow local_flow(const FlightConditions& c, const Eigen::Vector3d& r_body_m)
     f.cos_beta = v_xz / f.speed_mps;
   }
   return f;
+}
+
+// As aero_angles(vel_body_mps), with its speed already computed.
+double LocalFlow::alpha_rad() const { return speed_mps <= 0.0 ? 0.0 : std::atan2(vel_body_mps.z(), vel_body_mps.x()); }
+double LocalFlow::beta_rad() const {
+  return speed_mps <= 0.0 ? 0.0 : std::asin(std::clamp(vel_body_mps.y() / speed_mps, -1.0, 1.0));
+}
+
+AeroAngles AngleTables::angles_read(const LocalFlow& flow) const {
+  AeroAngles a;
+  if (!lift.empty() || !drag.empty() || !pitch.empty()) a.alpha_rad = flow.alpha_rad();
+  if (!side_force.empty() || !roll.empty() || !yaw.empty()) a.beta_rad = flow.beta_rad();
+  return a;
 }
 
 Coefficients AngleTables::operator()(const AeroAngles& a) const {

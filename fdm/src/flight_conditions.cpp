@@ -11,10 +11,6 @@ FlightConditions flight_conditions(const RigidBodyState& s, const Environment& e
   c.position = env.earth.ellipsoid.to_geodetic_trig(s.pos_ecef_m);
   c.pos_ecef_m = s.pos_ecef_m;
   c.terrain = env.terrain.get();
-  if (c.terrain) {
-    c.latitude_rad = std::atan2(c.position.sin_lat, c.position.cos_lat);
-    c.longitude_rad = std::atan2(c.position.sin_lon, c.position.cos_lon);
-  }
   const Eigen::Matrix3d T_ned_from_ecef = Ellipsoid::dcm_ned_from_ecef(c.position);
   c.T_ecef_from_body = s.att_ecef.normalized().toRotationMatrix();
   c.T_body_from_ned = (T_ned_from_ecef * c.T_ecef_from_body).transpose();
@@ -30,12 +26,17 @@ FlightConditions flight_conditions(const RigidBodyState& s, const Environment& e
   return c;
 }
 
+const FlightConditions::LatLon& FlightConditions::lat_lon() const {
+  if (!lat_lon_) lat_lon_ = LatLon{std::atan2(position.sin_lat, position.cos_lat), std::atan2(position.sin_lon, position.cos_lon)};
+  return *lat_lon_;
+}
+
 Geodetic geodetic_at_offset(const FlightConditions& c, const Eigen::Vector3d& offset_ned_m) {
   constexpr double kMeanRadius_m = 6371008.8;  // only to place a nearby point
   const double r = kMeanRadius_m + c.position.height_m;
   Geodetic g;
-  g.latitude_rad = c.latitude_rad + offset_ned_m.x() / r;
-  g.longitude_rad = c.longitude_rad + offset_ned_m.y() / (r * std::max(c.position.cos_lat, 1e-9));
+  g.latitude_rad = c.latitude_rad() + offset_ned_m.x() / r;
+  g.longitude_rad = c.longitude_rad() + offset_ned_m.y() / (r * std::max(c.position.cos_lat, 1e-9));
   g.height_m = c.position.height_m - offset_ned_m.z();
   return g;
 }

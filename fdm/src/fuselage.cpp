@@ -9,7 +9,7 @@ Fuselage::Fuselage(FuselageData d) : d_(std::move(d)) {
 
 ForcesMoments Fuselage::compute(const FlightConditions& c) const {
   const LocalFlow flow = local_flow(c, d_.reference_point_body_m);
-  return surface_forces(flow, d_.tables(flow.angles), d_.area_m2, d_.length_m, d_.reference_point_body_m);
+  return surface_forces(flow, d_.tables(d_.tables.angles_read(flow)), d_.area_m2, d_.length_m, d_.reference_point_body_m);
 }
 
 }  // namespace fdm

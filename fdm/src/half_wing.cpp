@@ -8,6 +8,10 @@ namespace fdm {
 HalfWing::HalfWing(HalfWingData d) : d_(std::move(d)) {
   require_non_negative(d_.area_m2, "half-wing area");
   require_non_negative(d_.chord_m, "half-wing chord");
+  // Beyond the tables' last h/b the factors hold their end values.
+  const HalfWingData::GroundEffect& g = d_.ground_effect;
+  ground_effect_reach_m_ = g.span_m * std::max(g.lift_factor.last_breakpoint(), g.drag_factor.last_breakpoint());
+  centre_distance_m_ = d_.aerodynamic_centre_body_m.norm();
 }
 
 double HalfWing::aileron_deflection_rad(const Controls& controls) const {
@@ -49,11 +53,9 @@ GroundEffectFactors HalfWing::ground_effect(double height_m) const {
 double HalfWing::height_above_ground_m(const FlightConditions& c) const {
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
   if (c.terrain == nullptr) return kInfinity;
-  // Beyond the tables' last h/b the factors hold their end values: above the highest ground by
-  // more than that (and the centre's distance from the origin) the terrain need not be asked.
-  const HalfWingData::GroundEffect& g = d_.ground_effect;
-  const double reach_m = g.span_m * std::max(g.lift_factor.last_breakpoint(), g.drag_factor.last_breakpoint());
-  if (c.position.height_m - d_.aerodynamic_centre_body_m.norm() - c.terrain->highest_elevation_m() > reach_m)
+  // Above the highest ground by more than the factors' reach (and the centre's distance from the
+  // origin) the terrain need not be asked.
+  if (c.position.height_m - centre_distance_m_ - c.terrain->highest_elevation_m() > ground_effect_reach_m_)
     return kInfinity;
   const Eigen::Vector3d r_ned = c.T_body_from_ned.transpose() * d_.aerodynamic_centre_body_m;
   const Geodetic ac = geodetic_at_offset(c, r_ned);
@@ -64,7 +66,7 @@ ForcesMoments HalfWing::compute(const FlightConditions& c) const {
   const LocalFlow flow = local_flow(c, d_.aerodynamic_centre_body_m);
   const GroundEffectFactors ge = d_.ground_effect.lift_factor.empty() ? GroundEffectFactors{}
                                                                        : ground_effect(height_above_ground_m(c));
-  return surface_forces(flow, coefficients(flow.angles, c.controls, ge), d_.area_m2, d_.chord_m,
+  return surface_forces(flow, coefficients(d_.tables.angles_read(flow), c.controls, ge), d_.area_m2, d_.chord_m,
                         d_.aerodynamic_centre_body_m);
 }
 

@@ -94,17 +94,22 @@ double uniform_inflow(double ct, double mu_x, double mu_z) {
   return w * axial + (1.0 - w) * forward_flight_inflow(ct, mu_x, mu_z);
 }
 
+double glauert_lambda_1c(double lambda_0, double mu_x, double mu_z) {
+  // (2.92) below chi = pi/2, (2.93) above, by the half-angle identities tan(chi/2) = sin chi / (1 + cos chi)
+  // and cot(chi/2) = (1 + cos chi) / sin chi (no trigonometric calls; they meet at 1 at chi = pi/2).
+  const double through = lambda_0 - mu_z;
+  const double r = std::sqrt(mu_x * mu_x + through * through);
+  if (!(r > 0.0 && mu_x > 0.0)) return 0.0;
+  return lambda_0 * (through >= 0.0 ? mu_x / (r + through) : (r + through) / mu_x);
+}
+
 GlauertInflow glauert_inflow(double lambda_0, double mu_x, double mu_z) {
   GlauertInflow g;
   g.lambda_0 = lambda_0;
   // (2.94) written with atan2: chi in [0, pi], pi/2 where the flow through the disc vanishes.
-  const double through = lambda_0 - mu_z;
-  g.wake_skew_rad = std::atan2(mu_x, through);
+  g.wake_skew_rad = std::atan2(mu_x, lambda_0 - mu_z);
   if (g.wake_skew_rad < 0.0) g.wake_skew_rad += std::numbers::pi;
-  // (2.92) below pi/2, (2.93) above, by the half-angle identities tan(chi/2) = sin chi / (1 + cos chi)
-  // and cot(chi/2) = (1 + cos chi) / sin chi (no trigonometric calls; they meet at 1 at chi = pi/2).
-  const double r = std::sqrt(mu_x * mu_x + through * through);
-  if (r > 0.0 && mu_x > 0.0) g.lambda_1c = lambda_0 * (through >= 0.0 ? mu_x / (r + through) : (r + through) / mu_x);
+  g.lambda_1c = glauert_lambda_1c(lambda_0, mu_x, mu_z);
   return g;
 }
 

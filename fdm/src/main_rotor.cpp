@@ -79,7 +79,7 @@ MainRotorOutput MainRotor::evaluate(const FlightConditions& c, double omega) con
   in.ground_effect = rotor::ground_effect_factor(hub_height_m(c) / blades.radius_m, in.mu, ti.lambda_0);
   if (in.ground_effect < 1.0) ti = rotor::solve_thrust_and_inflow(b, in);
   in.lambda_0 = ti.lambda_0;
-  in.lambda_1c = rotor::glauert_inflow(ti.lambda_0, in.mu, in.mu_z).lambda_1c;
+  in.lambda_1c = rotor::glauert_lambda_1c(ti.lambda_0, in.mu, in.mu_z);
   o.flapping = rotor::flapping(b, in);
 
   const double force_scale = rho * area_ * tip_speed * tip_speed;

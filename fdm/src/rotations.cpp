@@ -62,6 +62,8 @@ AeroAngles aero_angles(const Eigen::Vector3d& v) {
   return a;
 }
 
+double aero_alpha_rad(const Eigen::Vector3d& v) { return v.norm() <= 0.0 ? 0.0 : std::atan2(v.z(), v.x()); }
+
 Eigen::Matrix3d dcm_body_from_stability(double alpha) {
   const double sa = std::sin(alpha), ca = std::cos(alpha);
   Eigen::Matrix3d T;  // spec (2.45)

@@ -36,7 +36,12 @@ void Stabilizer::add_deflections(const Controls& positions, SurfaceDeflections& 
 
 ForcesMoments Stabilizer::compute(const FlightConditions& c) const {
   const LocalFlow flow = local_flow(c, d_.aerodynamic_centre_body_m);
-  const Coefficients k = coefficients(flow.angles, c.angles().alpha_rad, c.controls);
+  // The horizontal tail reads only alpha (its own and the wing's, for the downwash), the fin only
+  // beta: the angle that is not read is not computed (0 here).
+  const bool horizontal = d_.kind == StabilizerKind::Horizontal;
+  const AeroAngles local = horizontal ? AeroAngles{flow.alpha_rad(), 0.0} : AeroAngles{0.0, flow.beta_rad()};
+  const double wing_alpha_rad = horizontal ? c.alpha_rad() : 0.0;
+  const Coefficients k = coefficients(local, wing_alpha_rad, c.controls);
   // No moment coefficients: the moment is r_AC x F alone (2.62).
   return surface_forces(flow, k, d_.area_m2, 0.0, d_.aerodynamic_centre_body_m);
 }

@@ -32,9 +32,18 @@ Breakpoints::Cell Breakpoints::locate(double x) const {
   const std::size_t n = values_.size();
   if (n == 1 || !(x > values_.front())) return {0, 0.0};  // also catches NaN: clamp low
   if (x >= values_.back()) return {n - 2, 1.0};
-  const auto it = std::upper_bound(values_.begin(), values_.end(), x);
-  const std::size_t i = static_cast<std::size_t>(it - values_.begin()) - 1;
-  return {i, (x - values_[i]) / (values_[i + 1] - values_[i])};
+  // The last breakpoint at or below x (std::upper_bound's minus one), by halving without a
+  // data-dependent branch: the compiler makes the choice a conditional move, which the branch
+  // predictor cannot miss (it would miss about half of a search's comparisons).
+  const double* v = values_.data();
+  const double* base = v;
+  for (std::size_t len = n; len > 1;) {
+    const std::size_t half = len / 2;
+    base = base[half] <= x ? base + half : base;
+    len -= half;
+  }
+  const std::size_t i = static_cast<std::size_t>(base - v);
+  return {i, (x - v[i]) / (v[i + 1] - v[i])};
 }
 
 Table1D::Table1D(std::vector<double> x, std::vector<double> y) : x_(std::move(x)), y_(std::move(y)) {

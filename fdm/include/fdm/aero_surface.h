@@ -29,7 +29,11 @@ struct LocalFlow {
   Eigen::Vector3d vel_body_mps = Eigen::Vector3d::Zero();
   double speed_mps = 0.0;
   double dynamic_pressure_Pa = 0.0;
-  AeroAngles angles;
+  /// The angles, those of aero_angles(vel_body_mps), each computed when asked (its atan2 or
+  /// asin): a fin reads no alpha, a tail or a wing without sideslip tables no beta.
+  double alpha_rad() const;
+  double beta_rad() const;
+  AeroAngles angles() const { return {alpha_rad(), beta_rad()}; }
   // Their sines and cosines, from the velocity's components (no trigonometric calls):
   // cos(alpha) = u / sqrt(u^2 + w^2), sin(beta) = v / V, cos(beta) = sqrt(u^2 + w^2) / V.
   double sin_alpha = 0.0, cos_alpha = 1.0, sin_beta = 0.0, cos_beta = 1.0;
@@ -64,6 +68,8 @@ struct AngleTables {
   Coefficient lift, drag, pitch;      // of alpha
   Coefficient side_force, roll, yaw;  // of beta
   Coefficients operator()(const AeroAngles& a) const;
+  /// The flow's angles that these tables read; an angle that no table reads is left 0.
+  AeroAngles angles_read(const LocalFlow& flow) const;
 };
 
 /// A control surface moved by a normalized input: deflection = input * max_deflection [rad] for a

@@ -73,6 +73,9 @@ class HalfWing final : public ForceModel {
   /// The height of the aerodynamic centre above the terrain under it (+inf without a terrain).
   double height_above_ground_m(const FlightConditions& c) const;
   HalfWingData d_;
+  // Per-wing constants of height_above_ground_m's early exit, computed once at construction.
+  double centre_distance_m_ = 0.0;    // |r_AC|
+  double ground_effect_reach_m_ = 0.0;  // the height above which the factors hold their end values
 };
 
 }  // namespace fdm

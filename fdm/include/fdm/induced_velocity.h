@@ -47,5 +47,7 @@ struct GlauertInflow {
   double wake_skew_rad = 0.0;  // chi of (2.94): 0 in axial flight, pi/2 edgewise
 };
 GlauertInflow glauert_inflow(double lambda_0, double mu_x, double mu_z);
+/// glauert_inflow(...).lambda_1c alone: the rotor's evaluation needs no wake skew angle (its atan2).
+double glauert_lambda_1c(double lambda_0, double mu_x, double mu_z);
 
 }  // namespace fdm::rotor

@@ -39,6 +39,8 @@ struct AeroAngles {
   double beta_rad = 0.0;
 };
 AeroAngles aero_angles(const Eigen::Vector3d& vel_air_body_mps);
+/// aero_angles(v).alpha_rad without the sideslip's asin.
+double aero_alpha_rad(const Eigen::Vector3d& vel_air_body_mps);
 
 /// T(alpha) of (2.45): stability-axis components to body-axis components (with the axis flips
 /// of the aerodynamic frame). T(alpha, beta) of (2.47): aerodynamic-axis components to body axes.

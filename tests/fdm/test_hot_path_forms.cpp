@@ -1,0 +1,89 @@
+// The cheaper forms of the derivative's hot path (docs/performance.md) give bit for bit what the
+// plain forms give: the table search without a branch against std::upper_bound, the angles that a
+// local flow computes on demand and the body's alpha alone against aero_angles. EXPECT_EQ on
+// doubles: the claim is identity, not closeness.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "fdm/aero_surface.h"
+#include "fdm/flight_conditions.h"
+#include "fdm/rotations.h"
+#include "fdm/table.h"
+
+namespace {
+
+// The interpolation as it was written with std::upper_bound (clamped at both ends, exact there).
+double reference_lookup(const std::vector<double>& x, const std::vector<double>& y, double q) {
+  if (x.size() == 1) return y[0];
+  if (!(q > x.front())) return y.front();
+  if (q >= x.back()) return y.back();
+  const std::size_t i = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), q) - x.begin()) - 1;
+  const double t = (q - x[i]) / (x[i + 1] - x[i]);
+  return t == 1.0 ? y[i + 1] : y[i] + (y[i + 1] - y[i]) * t;
+}
+
+TEST(HotPathForms, TableSearchFindsTheCellStdUpperBoundFinds) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> step(0.01, 2.0), value(-3.0, 3.0);
+  for (int table = 0; table < 300; ++table) {
+    const std::size_t n = 1 + table % 41;  // 1 to 41 breakpoints: every parity of the halving
+    std::vector<double> x(n), y(n);
+    double at = value(rng);
+    for (std::size_t i = 0; i < n; ++i) x[i] = (at += step(rng)), y[i] = value(rng);
+    const fdm::Table1D t(x, y);
+    std::vector<double> queries{x.front() - 1.0, x.back() + 1.0};
+    for (std::size_t i = 0; i < n; ++i) {  // on each breakpoint and next to it
+      queries.push_back(x[i]);
+      queries.push_back(std::nextafter(x[i], -1e300));
+      queries.push_back(std::nextafter(x[i], 1e300));
+    }
+    std::uniform_real_distribution<double> inside(x.front(), x.back());
+    for (int k = 0; k < 50; ++k) queries.push_back(inside(rng));
+    for (const double q : queries) ASSERT_EQ(t(q), reference_lookup(x, y, q)) << "n " << n << ", x " << q;
+  }
+  // NaN clamps low, as before.
+  const fdm::Table1D t({0.0, 1.0, 2.0}, {5.0, 6.0, 7.0});
+  EXPECT_EQ(t(std::numeric_limits<double>::quiet_NaN()), 5.0);
+}
+
+TEST(HotPathForms, LocalFlowAnglesAreThoseOfAeroAngles) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> component(-80.0, 80.0);
+  std::vector<Eigen::Vector3d> velocities{Eigen::Vector3d::Zero(), Eigen::Vector3d(0.0, 5.0, 0.0),
+                                          Eigen::Vector3d(-3.0, 0.0, 0.0), Eigen::Vector3d(0.0, 0.0, -2.0)};
+  for (int k = 0; k < 2000; ++k) velocities.emplace_back(component(rng), component(rng), component(rng));
+  for (const Eigen::Vector3d& v : velocities) {
+    fdm::FlightConditions c;
+    c.vel_air_body_mps = v;
+    c.omega_air_body_rps = Eigen::Vector3d::Zero();
+    c.air.density_kg_m3 = 1.0;
+    const fdm::LocalFlow flow = fdm::local_flow(c, Eigen::Vector3d::Zero());
+    const fdm::AeroAngles expected = fdm::aero_angles(v);
+    ASSERT_EQ(flow.alpha_rad(), expected.alpha_rad) << v.transpose();
+    ASSERT_EQ(flow.beta_rad(), expected.beta_rad) << v.transpose();
+    ASSERT_EQ(c.alpha_rad(), expected.alpha_rad) << v.transpose();
+  }
+}
+
+TEST(HotPathForms, TablesAskOnlyForTheAnglesTheyRead) {
+  fdm::FlightConditions c;
+  c.vel_air_body_mps = Eigen::Vector3d(50.0, 4.0, 3.0);
+  c.omega_air_body_rps = Eigen::Vector3d::Zero();
+  const fdm::LocalFlow flow = fdm::local_flow(c, Eigen::Vector3d::Zero());
+  fdm::AngleTables of_alpha, of_beta;
+  of_alpha.pitch = fdm::Table1D({-1.0, 1.0}, {1.0, -1.0});
+  of_beta.yaw = fdm::Table1D({-1.0, 1.0}, {-1.0, 1.0});
+  EXPECT_EQ(of_alpha.angles_read(flow).alpha_rad, flow.alpha_rad());
+  EXPECT_EQ(of_alpha.angles_read(flow).beta_rad, 0.0);
+  EXPECT_EQ(of_beta.angles_read(flow).alpha_rad, 0.0);
+  EXPECT_EQ(of_beta.angles_read(flow).beta_rad, flow.beta_rad());
+}
+
+}  // namespace
