@@ -37,8 +37,8 @@ fdm::rt::Snapshot cruise(double t) {
   s.sample.pitch_deg = 4.0;
   s.sample.roll_deg = 18.0;
   s.sample.heading_deg = 65.0;
-  s.controls.flaps = 1.0 / 3.0;
-  s.controls.pitch_trim = 0.2;
+  s.surfaces.flaps = 1.0 / 3.0;
+  s.surfaces.pitch_trim = 0.2;
   return s;
 }
 

@@ -506,6 +506,30 @@ TEST(Runtime, FuelFreezeHoldsTheTanks) {
   rt.stop();
 }
 
+// The snapshot shows the surfaces where the flight controls have put them: the C172's flap motor
+// takes 9 s for the travel, so a moment after the lever goes to full the flaps are part way, and
+// moving, while the snapshot's inputs say full.
+TEST(Runtime, TheSnapshotShowsTheFlapsWhereTheirMotorHasPutThem) {
+  const fdm::Scenario sc = fdm::load_scenario(std::string(FLIGHTSIM_DATA_DIR) + "/scenarios/c172/cruise.xml");
+  Runtime rt(fdm::Simulation(fdm::load_scenario_vehicle(sc), sc.environment(), sc.initial, sc.step_s), config());
+  fdm::Controls c = sc.controls;
+  rt.set_inputs(c);
+  rt.start();
+  ASSERT_TRUE(wait_for_step(rt, 3));
+  c.flaps = 1.0;
+  rt.set_inputs(c);
+  const auto a = wait_for(rt, [](const Snapshot& s) { return s.surfaces.flaps > 0.0; });
+  ASSERT_TRUE(a);
+  const auto b = wait_for_step(rt, a->step + 20);
+  ASSERT_TRUE(b);
+  rt.stop();
+  EXPECT_EQ(b->controls.flaps, 1.0);
+  EXPECT_GT(b->surfaces.flaps, a->surfaces.flaps);
+  // The motor's constant speed: 1/9 of the travel per second of the steps between the two.
+  const double steps = static_cast<double>(b->step - a->step);
+  EXPECT_NEAR(b->surfaces.flaps - a->surfaces.flaps, steps * sc.step_s / 9.0, 1e-12);
+}
+
 TEST(Runtime, ChangeOfAircraftSwitchesTheVehicleInTheCurrentState) {
   Runtime rt(simulation(vehicle("first", 2.0)), config());
   rt.start();

@@ -9,15 +9,17 @@ flightsim=$1 data=$2 png_stats=$3
 work=$(mktemp -d) && trap 'rm -rf "$work"' EXIT
 view=(--time 0 --view chase --size 320x240)
 
-# The R44 hover, and the same files in a tree whose aircraft folder has no visual.xml.
-mkdir -p "$work/plain/aircraft/r44" "$work/plain/scenarios/r44"
+# The R44 hovering over the scene's field (a live render flies over the scene's ground, so the
+# scenario must start above it), and the same files in a tree whose aircraft folder has no
+# visual.xml.
+mkdir -p "$work/plain/aircraft/r44" "$work/plain/scene"
 cp "$data/aircraft/r44/aircraft.xml" "$work/plain/aircraft/r44/"
-cp "$data/scenarios/r44/hover.xml" "$work/plain/scenarios/r44/"
-"$flightsim" run "$data/scenarios/r44/hover.xml" --record "$work/r44.flrec" >/dev/null
-(cd "$work" && "$flightsim" run plain/scenarios/r44/hover.xml --record plain.flrec >/dev/null)
+cp "$data/scene/r44_hover.xml" "$work/plain/scene/"
+"$flightsim" run "$data/scene/r44_hover.xml" --record "$work/r44.flrec" >/dev/null
+(cd "$work" && "$flightsim" run plain/scene/r44_hover.xml --record plain.flrec >/dev/null)
 
 "$flightsim" render --replay "$work/r44.flrec" "${view[@]}" -o "$work/replay.png"
-"$flightsim" render "$data/scenarios/r44/hover.xml" --at-time 0 --view chase --size 320x240 -o "$work/live.png"
+"$flightsim" render "$data/scene/r44_hover.xml" --at-time 0 --view chase --size 320x240 -o "$work/live.png"
 (cd "$work" && "$flightsim" render --replay plain.flrec "${view[@]}" -o plain.png)
 "$png_stats" "$work/replay.png"
 "$png_stats" "$work/plain.png"

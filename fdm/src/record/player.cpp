@@ -131,6 +131,8 @@ rt::Snapshot Player::snapshot_at(double t) const {
   s.vel_body_mps = st.vel_body_mps;
   s.omega_body_rps = st.omega_body_rps;
   s.controls = a.inputs;
+  // The surfaces at the inputs' commands: a recording keeps the inputs, not the actuators' lag.
+  s.surfaces = derive_.vehicle().flight_controls().commanded(a.inputs);
   s.instruments = instrument_data(derive_, a.inputs);  // the engine's readings at the recorded throttle
   s.sample = sample(derive_, s.instruments);
   s.sample.time_s = s.time_s;

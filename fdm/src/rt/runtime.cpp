@@ -284,6 +284,7 @@ void Runtime::publish() {
   }
   s.att_ecef_wxyz = {st.att_ecef.w(), st.att_ecef.x(), st.att_ecef.y(), st.att_ecef.z()};
   s.controls = sim_.controls();
+  s.surfaces = sim_.surfaces();
   s.instruments = instrument_data(sim_);
   s.sample = sample(sim_, s.instruments);
   check_limits(s.instruments);

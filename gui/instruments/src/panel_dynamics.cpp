@@ -24,8 +24,8 @@ void PanelDynamics::read_direct(const fdm::rt::Snapshot& s) {
   out_.engine_rpm = in.engine_rpm;
   out_.rotor_rpm = in.rotor_rpm;
   out_.manifold_pressure_Pa = in.manifold_pressure_Pa;
-  out_.flaps = s.controls.flaps;
-  out_.pitch_trim = s.controls.pitch_trim;
+  out_.flaps = s.surfaces.flaps;  // the flaps' position indicator, not the lever
+  out_.pitch_trim = s.surfaces.pitch_trim;
   out_.warnings = in.warnings;
   out_.airspeed_mps = airspeed_.value();
   out_.vertical_speed_mps = vsi_.value();

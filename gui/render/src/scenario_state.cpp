@@ -26,6 +26,7 @@ fdm::rt::Snapshot snapshot_of(const fdm::Simulation& sim) {
   s.att_ecef_wxyz = {st.att_ecef.w(), st.att_ecef.x(), st.att_ecef.y(), st.att_ecef.z()};
   s.sample = fdm::sample(sim);
   s.controls = sim.controls();
+  s.surfaces = sim.surfaces();
   s.instruments = fdm::instrument_data(sim);
   return s;
 }
@@ -52,8 +53,19 @@ fdm::rt::Snapshot run_scenario_to(const std::filesystem::path& file, double time
   // Flown as `flightsim run` flies it (its loading, trimmed controls and pilot's events), to the
   // time asked for, over the ground the scene draws.
   sc.terrain = std::move(terrain);
+  // A scenario written for flat ground at sea level may start under the scene's field and hills:
+  // flown through the ground its state diverges (a black picture). Say so instead.
+  const double ground_m = sc.terrain->at(sc.initial.position).elevation_m;
+  if (sc.initial.position.height_m < ground_m - 0.5)
+    throw std::runtime_error(file.string() + ": it starts at " + std::to_string(sc.initial.position.height_m) +
+                             " m, below the scene's ground there (" + std::to_string(ground_m) +
+                             " m, the default airfield's terrain): start it above that ground to render it");
   sc.duration_s = static_cast<double>(std::llround(time_s / sc.step_s)) * sc.step_s;  // whole steps
   const fdm::Simulation sim = fdm::run_scenario(sc, fdm::load_scenario_vehicle(sc), nullptr);
+  const fdm::RigidBodyState& st = sim.state();
+  if (!st.pos_ecef_m.allFinite() || !st.vel_body_mps.allFinite() || !st.omega_body_rps.allFinite())
+    throw std::runtime_error(file.string() + ": the flight's state is not finite at " + std::to_string(time_s) +
+                             " s (it diverged): nothing to render");
   return snapshot_of(sim);
 }
 

@@ -145,7 +145,7 @@ FrameCamera Scene::update(const fdm::rt::Snapshot& s, const FrameRequest& r) {
   if (rotorcraft_)
     rotorcraft_->update(pose, s.instruments.rotor_rpm, s.time_s);
   else
-    aircraft_.update(pose, s.controls, s.instruments.engine_rpm);
+    aircraft_.update(pose, s.surfaces, s.instruments.engine_rpm);
   cockpit_->setMatrix(LocalFrame::model_matrix(pose));
   panel_->update(s);
   ViewParameters vp = r.view_parameters;

@@ -74,6 +74,9 @@ struct Snapshot {
   std::array<double, 3> omega_body_rps{};
   TrajectoryPoint sample{};       // position, velocities, attitude, air data
   Controls controls;              // the inputs of the last step
+  /// The control surfaces' positions (Simulation::surfaces: the inputs through the flight
+  /// controls, the actuators where they are): what the scene and the panel draw.
+  Controls surfaces;
   InstrumentData instruments;
   Telemetry telemetry;
   Fault fault;
