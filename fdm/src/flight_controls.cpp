@@ -54,6 +54,10 @@ FlightControls::FlightControls(std::vector<SurfaceChannel> channels) : channels_
 
 double FlightControls::command(const SurfaceChannel& ch, const Controls& pilot) const {
   const double input = field(pilot, ch.axis);
+  // A finite input beyond the table is held at the stops; a non-finite one is a broken input and
+  // goes through as it is, so the state shows it and the runtime's fault check names it (the
+  // table would clamp a NaN to full travel and fly on with it).
+  if (!std::isfinite(input)) return input;
   return ch.gearing ? (*ch.gearing)(input) : input;
 }
 

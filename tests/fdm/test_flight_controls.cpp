@@ -1,6 +1,7 @@
 // The flight controls between the cockpit and the surfaces (fdm/flight_controls.h): gearing tables,
 // rate-limited actuators as discrete states, their effect on trim and flight, and the reader's errors.
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <iterator>
 #include <memory>
@@ -70,6 +71,15 @@ TEST(FlightControls, GearingMapsTheInputThroughItsTable) {
   EXPECT_DOUBLE_EQ(fcs.positions(pilot, {}).pitch, 0.625);
   EXPECT_EQ(fcs.positions(pilot, {}).roll, 0.4);
   EXPECT_EQ(fcs.state_count(), 0u);  // no actuator: no state
+}
+
+TEST(FlightControls, AFiniteInputIsHeldAtTheStopsANonFiniteOneGoesThrough) {
+  const FlightControls fcs({SurfaceChannel{ControlAxis::Pitch, Table1D({-1.0, 1.0}, {-1.0, 1.0}), {}}});
+  Controls pilot;
+  pilot.pitch = 1e9;
+  EXPECT_EQ(fcs.commanded(pilot).pitch, 1.0);
+  pilot.pitch = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(std::isnan(fcs.commanded(pilot).pitch));  // not full travel: the fault check sees it
 }
 
 TEST(FlightControls, AnActuatorRunsAtItsRateWithoutOvershoot) {

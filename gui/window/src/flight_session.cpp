@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 #include <ctime>
+#include <limits>
 
 #include "fdm/geodesy.h"
 #include "fdm/record/session.h"
@@ -109,7 +110,7 @@ void FlightSession::publish(const fdm::Controls& pilot) {
   c.starter = c.starter || starter_.load(std::memory_order_relaxed);
   if (fault_cycles_.load(std::memory_order_relaxed) > 0) {
     fault_cycles_.fetch_sub(1, std::memory_order_relaxed);
-    c.pitch = 1e9;  // an absurd elevator: the state diverges within a step (finite: see docs/window.md)
+    c.pitch = std::numeric_limits<double>::quiet_NaN();  // a broken input: the state becomes NaN, a fault
   }
   runtime_->set_inputs(c);
 }
