@@ -159,7 +159,7 @@ void Simulation::step(const Controls& pilot) {
   ++step_count_;
   // Stateful subsystems advance once per step, outside the derivative (and never inside RK4).
   if (discrete_.empty() && fuel_kg_.empty()) return;
-  const FlightConditions after = flight_conditions(state_, env_, vehicle_->surface_positions(controls, discrete_));
+  const FlightConditions after = conditions(controls);  // once, for both (the surfaces as the derivative saw them)
   if (!discrete_.empty()) vehicle_->update(after, state_.components, discrete_, h);
   burn_fuel(after, h);
 }
