@@ -93,7 +93,8 @@ TEST(MappingEdits, LabelsNameJoystickInputsByNumberAndControllerInputsBySdlsName
   EXPECT_EQ(input_label(DeviceKind::Controller, {Kind::Button, 0}), "a");
   EXPECT_EQ(action_label(AxisAction::Pitch), "Pitch (elevator)");
   EXPECT_EQ(action_label(ButtonAction::TrimUp), "Trim nose up");
-  EXPECT_EQ(action_label(ButtonAction::TimeSlower), "Time slower");  // the last of the list
+  EXPECT_EQ(action_label(ButtonAction::TimeSlower), "Time slower");
+  EXPECT_EQ(action_label(ButtonAction::LookDown), "Look down");  // the last of the list
 }
 
 TEST(AxisCalibrator, TakesTheRangeSeenAndTheRestingPositionAsTheCentre) {

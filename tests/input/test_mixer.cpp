@@ -155,6 +155,32 @@ TEST(Mixer, ButtonsAndHatsDriveHeldAndOncePerPressActions) {
   EXPECT_EQ(events[1].action, ButtonAction::FlapsDown);
 }
 
+TEST(Mixer, ASecondHatLooksAroundAndOppositeDirectionsCancel) {
+  // A stick with two hats: the default mapping gives the second one the look actions.
+  ControlMixer m;
+  m.connect(1, default_mapping({kStickGuid, "two-hat stick", DeviceKind::Joystick, JoystickType::FlightStick, 4, 8, 2}));
+  DeviceState s = stick_state(0, 0);
+  s.hats.assign(2, 0);
+  m.update(1, s);
+  m.step(kDt);
+  EXPECT_EQ(m.head_pan(), (HeadPan{0, 0}));
+  s.hats[1] = unsigned(HatDirection::Up) | unsigned(HatDirection::Left);  // diagonal: up and left
+  m.update(1, s);
+  m.step(kDt);
+  EXPECT_EQ(m.head_pan(), (HeadPan{-1, 1}));
+  EXPECT_EQ(m.controls().pitch_trim, 0.0);  // the first hat (trim) was not touched
+  m.key_down(Key::Right, {.shift = true});   // the keys and the hat together: left and right cancel
+  m.step(kDt);
+  EXPECT_EQ(m.head_pan(), (HeadPan{0, 1}));
+  EXPECT_EQ(m.controls().roll, 0.0);  // shift+arrow looks; it does not roll
+  m.key_up(Key::Right);
+  s.hats[1] = 0;
+  m.update(1, s);
+  m.step(kDt);
+  EXPECT_EQ(m.head_pan(), (HeadPan{0, 0}));
+  EXPECT_TRUE(m.take_events().empty());  // held actions, not events
+}
+
 TEST(Mixer, UnplugReleasesHeldButtons) {
   ControlMixer m;
   m.connect(1, linear_stick(kStickGuid));

@@ -1,5 +1,6 @@
 // The mouse in the 3-D view: a drag in the cockpit view turns the pilot's head through the scene's
-// panning API (scene::pan_head), within the neck's reach the scene sets.
+// panning API (scene::pan_head), within the neck's reach the scene sets. The look actions (a hat,
+// shift + the arrows) turn it at the scene's hat rate (scene::hat_pan) through the input thread.
 #include <QApplication>
 #include <QMouseEvent>
 #include <QTest>
@@ -32,6 +33,26 @@ TEST_F(WindowTest, ADragInTheCockpitTurnsTheHeadWithinTheScenesReach) {
   for (int i = 1; i <= 3; ++i) drag_to(view, start + QPoint(100, -150 * i));
   EXPECT_NEAR(view.view_parameters().cockpit_pitch_deg, scene::kHeadPitchLimitDeg, 1e-9);
   QTest::mouseRelease(&view, Qt::LeftButton, Qt::NoModifier, start + QPoint(100, -450));
+}
+
+TEST_F(WindowTest, TheLookKeysTurnTheHeadWhileHeld) {
+  window::MainWindow& w = open();
+  ASSERT_NE(w.session(), nullptr);
+  if (!w.session()->input()) GTEST_SKIP() << "no input thread here (SDL could not start)";
+  window::SceneView& view = *w.scene_view();
+  view.set_view(scene::View::Cockpit);
+  const double yaw0 = view.view_parameters().cockpit_yaw_deg;
+  QTest::keyPress(&w, Qt::Key_Left, Qt::ShiftModifier);
+  // The head turns left at the hat rate: 20 deg takes 0.22 s; 5 s is the stall allowance of a
+  // loaded machine, not a speed requirement.
+  EXPECT_TRUE(wait_until([&] { return view.view_parameters().cockpit_yaw_deg < yaw0 - 20.0; }, 5000));
+  QTest::keyRelease(&w, Qt::Key_Left, Qt::ShiftModifier);
+  QTest::qWait(100);  // the input thread's next cycles see the key up
+  const double held = view.view_parameters().cockpit_yaw_deg;
+  QTest::qWait(200);
+  EXPECT_EQ(view.view_parameters().cockpit_yaw_deg, held);  // released: the head stays where it was turned
+  EXPECT_GE(held, -scene::kHeadYawLimitDeg);
+  EXPECT_EQ(w.session()->runtime().snapshot().controls.roll, 0.0);  // it looked; it did not roll
 }
 
 }  // namespace

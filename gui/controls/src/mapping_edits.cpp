@@ -20,7 +20,8 @@ constexpr std::array<std::string_view, input::kButtonActionCount> kButtonLabels 
     "Throttle up", "Throttle down", "Mixture richer", "Mixture leaner", "Collective up", "Collective down",
     "Brakes", "Left brake", "Right brake", "Parking brake",
     "Flaps up", "Flaps down", "Trim nose up", "Trim nose down",
-    "Next view", "Pause", "Reset", "Record start / stop", "Time faster", "Time slower"};
+    "Next view", "Pause", "Reset", "Record start / stop", "Time faster", "Time slower",
+    "Look left", "Look right", "Look up", "Look down"};
 
 bool same_input(const input::ButtonBinding& b, const CapturedInput& in) {
   return in.kind == Kind::Button && b.button == in.index;

@@ -13,7 +13,8 @@ constexpr std::array<std::string_view, kButtonActionCount> kButtonNames = {
     "throttle_up", "throttle_down", "mixture_richer", "mixture_leaner", "collective_up", "collective_down",
     "brakes", "brake_left", "brake_right", "parking_brake",
     "flaps_up", "flaps_down", "trim_up", "trim_down",
-    "view_next", "pause", "reset", "record", "time_faster", "time_slower"};
+    "view_next", "pause", "reset", "record", "time_faster", "time_slower",
+    "look_left", "look_right", "look_up", "look_down"};
 
 template <class E, std::size_t N>
 std::optional<E> find(const std::array<std::string_view, N>& names, std::string_view s) {

@@ -166,6 +166,11 @@ void ControlMixer::step(double dt) {
   }
 }
 
+HeadPan ControlMixer::head_pan() const {
+  auto on = [this](ButtonAction a) { return digital_.held(a) ? 1 : 0; };
+  return {on(ButtonAction::LookRight) - on(ButtonAction::LookLeft), on(ButtonAction::LookUp) - on(ButtonAction::LookDown)};
+}
+
 std::vector<ActionEvent> ControlMixer::take_events() {
   std::vector<ActionEvent> out;
   out.swap(events_);

@@ -49,6 +49,9 @@ DeviceMapping stick_defaults(const DeviceInfo& d) {
   if (d.hats > 0)
     m.hats = {{0, HatDirection::Up, B::TrimDown}, {0, HatDirection::Down, B::TrimUp},
               {0, HatDirection::Left, B::FlapsUp}, {0, HatDirection::Right, B::FlapsDown}};
+  if (d.hats > 1)  // a second hat looks around the cockpit
+    m.hats.insert(m.hats.end(), {{1, HatDirection::Up, B::LookUp}, {1, HatDirection::Down, B::LookDown},
+                                 {1, HatDirection::Left, B::LookLeft}, {1, HatDirection::Right, B::LookRight}});
   return m;
 }
 

@@ -103,6 +103,9 @@ void InputThread::cycle(int steps) {
   for (const ActionEvent& e : engine_.mixer().take_events())
     if (!events_.push(e)) dropped_.fetch_add(1, std::memory_order_relaxed);
   if (config_.publish) config_.publish(engine_.controls());
+  const HeadPan pan = engine_.mixer().head_pan();
+  look_x_.store(pan.x, std::memory_order_relaxed);
+  look_y_.store(pan.y, std::memory_order_relaxed);
 
   std::vector<DeviceView> devices = engine_.devices();
   std::string warning = engine_.mixer().warning();

@@ -49,6 +49,11 @@ std::optional<ButtonAction> shifted(Key k, bool shift) {
     case Key::M: return shift ? B::MixtureRicher : B::MixtureLeaner;
     case Key::A: return shift ? B::TimeSlower : B::TimeFaster;
     case Key::Escape: return shift ? std::optional(B::Reset) : std::nullopt;
+    // Shift with the arrows turns the head in the cockpit view (the stick keys stay unshifted).
+    case Key::Left: return shift ? std::optional(B::LookLeft) : std::nullopt;
+    case Key::Right: return shift ? std::optional(B::LookRight) : std::nullopt;
+    case Key::Up: return shift ? std::optional(B::LookUp) : std::nullopt;
+    case Key::Down: return shift ? std::optional(B::LookDown) : std::nullopt;
     default: return std::nullopt;
   }
 }

@@ -244,6 +244,10 @@ void MainWindow::tick() {
   if (session_) {
     session_->tick();
     handle_input_events();
+    if (const input::InputThread* in = session_->input()) {
+      const input::HeadPan pan = in->head_pan();
+      view_->hat_pan(pan.x, pan.y, dt);
+    }
   }
   show_frame();
 }

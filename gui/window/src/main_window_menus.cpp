@@ -43,6 +43,7 @@ constexpr const char* kKeys =
     "<tr><td><b>Ctrl+R</b>, <b>Ctrl+O</b></td><td>record / stop, open a recording</td></tr>"
     "<tr><td><b>Ctrl+T</b></td><td>take control: fly on from the replayed moment</td></tr>"
     "<tr><td><b>F1</b></td><td>these keys</td></tr>"
+    "<tr><td><b>Shift</b> + arrows (held), a stick's second hat</td><td>look around in the cockpit</td></tr>"
     "<tr><td>mouse drag, wheel</td><td>look around (cockpit), move the camera (orbit); zoom</td></tr>"
     "</table>";
 

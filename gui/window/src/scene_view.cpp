@@ -56,6 +56,12 @@ void SceneView::set_view(scene::View v) {
   update();
 }
 
+void SceneView::hat_pan(int x, int y, double dt_s) {
+  if (request_.view != scene::View::Cockpit || (x == 0 && y == 0)) return;
+  scene::hat_pan(request_.view_parameters, x, y, dt_s);
+  update();
+}
+
 void SceneView::set_hud(bool on) {
   hud_ = on;
   update();

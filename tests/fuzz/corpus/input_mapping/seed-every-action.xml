@@ -12,6 +12,8 @@
     <button index="18" action="flaps_down"/><button index="19" action="trim_up"/><button index="20" action="trim_down"/>
     <button index="21" action="view_next"/><button index="22" action="pause"/><button index="23" action="reset"/>
     <button index="24" action="record"/><button index="25" action="time_faster"/><button index="126" action="time_slower"/>
+    <button index="26" action="look_left"/><button index="27" action="look_right"/><button index="28" action="look_up"/>
+    <button index="29" action="look_down"/>
     <hat index="127" direction="left" action="roll_left"/>
   </device>
 </input>

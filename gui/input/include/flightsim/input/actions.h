@@ -27,8 +27,9 @@ enum class ButtonAction : std::uint8_t {
   Brakes, BrakeLeft, BrakeRight, ParkingBrake,
   FlapsUp, FlapsDown, TrimUp, TrimDown,
   ViewNext, Pause, Reset, Record, TimeFaster, TimeSlower,
+  LookLeft, LookRight, LookUp, LookDown,  // turn the cockpit view's head while held (a hat's usual job)
 };
-inline constexpr int kButtonActionCount = 27;
+inline constexpr int kButtonActionCount = 31;
 
 /// Pitch, roll and yaw are centred (-1..1); the others run from 0 to 1.
 bool is_bipolar(AxisAction a);

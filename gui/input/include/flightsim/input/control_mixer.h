@@ -31,6 +31,14 @@ struct AxisOwner {
   bool held() const { return !guid.empty() && device < 0; }
 };
 
+/// Where the look actions push the cockpit view's head: x +1 right, y +1 up, each -1, 0 or +1
+/// (opposite directions held together cancel).
+struct HeadPan {
+  int x = 0;
+  int y = 0;
+  friend bool operator==(const HeadPan&, const HeadPan&) = default;
+};
+
 class ControlMixer {
  public:
   explicit ControlMixer(DigitalRates rates = {}, LeverKeys levers = LeverKeys::Throttle)
@@ -58,6 +66,8 @@ class ControlMixer {
   /// One fixed step: button edges, held actions, ramps, then the controls.
   void step(double dt_s);
   const fdm::Controls& controls() const { return controls_; }
+  /// The look actions held at the last step (by a hat, a button or a key).
+  HeadPan head_pan() const;
 
   /// Presses the GUI must see, since the last call.
   std::vector<ActionEvent> take_events();

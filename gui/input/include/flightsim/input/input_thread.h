@@ -5,6 +5,7 @@
 //   keys in      -> key_down/key_up, applied at the next cycle;
 //   start values -> set_values (a new flight's, a reset's), applied at the next cycle;
 //   events out   <- next_event(), a lock-free queue of the presses the GUI must act on;
+//   head pan out <- head_pan(), the look actions held now (lock-free);
 //   status out   <- status(): devices with live raw values and mappings, the controls, the
 //                   warning for an unplugged device, any mapping-file error;
 //   mappings     -> set_mapping / reset_mapping / forget, and save() to write the file.
@@ -83,6 +84,8 @@ class InputThread {
   bool save(std::string* error = nullptr);
 
   std::optional<ActionEvent> next_event() { return events_.pop(); }
+  /// The look actions held at the last cycle, for the GUI's cockpit view (lock-free).
+  HeadPan head_pan() const { return {look_x_.load(std::memory_order_relaxed), look_y_.load(std::memory_order_relaxed)}; }
   InputStatus status() const;
 
  private:
@@ -104,6 +107,7 @@ class InputThread {
   InputEngine engine_;  // touched by the input thread only
   fdm::rt::MpmcQueue<ActionEvent> events_;
   std::atomic<std::uint64_t> dropped_{0};
+  std::atomic<int> look_x_{0}, look_y_{0};
   mutable std::mutex mutex_;
   std::vector<Command> pending_;  // under mutex_
   MappingSet to_save_;            // under mutex_: the mappings as set by the GUI, for save()

@@ -37,6 +37,9 @@ class SceneView : public QOpenGLWidget {
   /// The cameras' settings: the head's turn in the cockpit (the mouse pans it), the chase and orbit distances.
   const scene::ViewParameters& view_parameters() const { return request_.view_parameters; }
   void set_hud(bool on);
+  /// A hat's or the look keys' push on the cockpit view's head over dt_s (scene::hat_pan); x, y
+  /// -1, 0 or +1. Nothing in the other views.
+  void hat_pan(int x, int y, double dt_s);
   bool hud() const { return hud_; }
   /// The HUD's units.
   void set_units(Units u);
