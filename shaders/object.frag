@@ -1,4 +1,7 @@
 #version 120
+// PAVING (the airfield's weathered paving) and SHINY (the aircraft's outside) are compiled only
+// where their state sets define them: llvmpipe executes both sides of every branch, masked.
+#pragma import_defines(PAVING, SHINY)
 varying vec3 v_eyePos;
 varying vec3 v_normal;
 varying vec4 v_fog;
@@ -10,20 +13,24 @@ uniform float u_shininess;    // 0: matt (trees, buildings, paving); 1: painted 
 
 void main() {
     vec3 albedo = v_colour.rgb;
-    if (u_noiseAmount > 0.0) {
+#ifdef PAVING
+    {
         vec4 n1 = texture2D(u_noise, v_noiseUv);
         vec4 n2 = texture2D(u_noise, v_noiseUv * 9.0);
         albedo *= 1.0 + u_noiseAmount * (0.22 * (n1.g - 0.5) + 0.18 * (n2.a - 0.5) + 0.12 * (n1.r - 0.5));
     }
+#endif
     vec3 n = normalize(v_normal);
     if (!gl_FrontFacing) n = -n;
     vec3 c = lit(albedo, n);
-    if (u_shininess > 0.0) {
+#ifdef SHINY
+    {
         // A little specular sheen for painted metal and glass.
         vec3 v = normalize(-v_eyePos);
         vec3 h = normalize(v + u_sunEye);
         c += u_sunColour * 0.3 * pow(max(dot(n, h), 0.0), 40.0) * u_shininess;
     }
+#endif
     c = mix(c, albedo * (1.0 + 2.0 * u_night), u_emissive);
     gl_FragColor = vec4(toDisplay(applyFog(c, v_fog)), v_colour.a);
 }

@@ -1,4 +1,7 @@
 #version 120
+// Each cover's work is compiled only into the tiles that hold it (terrain_mesh.cpp sets the
+// defines per tile): llvmpipe executes both sides of every branch, masked.
+#pragma import_defines(HAS_FIELD, HAS_FOREST, HAS_ROCK, HAS_WATER, HAS_AIRFIELD)
 varying vec3 v_eyePos;
 varying vec3 v_normal;
 varying vec4 v_fog;
@@ -8,6 +11,7 @@ varying vec2 v_world;
 
 float hash(vec2 p) { return fract(sin(dot(p, vec2(127.1, 311.7))) * 43758.5453); }
 
+#ifdef HAS_FIELD
 // Fields: a patchwork of rectangles on a slightly rotated grid, with crop rows and hedges.
 vec3 fieldColour(vec2 w, vec4 mid, float dist) {
     vec2 r = mat2(0.96, -0.28, 0.28, 0.96) * w + (mid.rg - 0.5) * 60.0;
@@ -28,8 +32,8 @@ vec3 fieldColour(vec2 w, vec4 mid, float dist) {
     crop *= 1.0 - 0.16 * rows * rowFade;
     return mix(vec3(0.20, 0.28, 0.12), crop, smoothstep(1.5, 5.0, edge));
 }
+#endif
 
-// Each cover's work only where it shows: llvmpipe skips a branch no pixel of a block takes.
 void main() {
     vec2 w = v_world;
     float dist = length(v_eyePos);
@@ -44,34 +48,42 @@ void main() {
     vec3 grass = mix(vec3(0.25, 0.34, 0.14), vec3(0.36, 0.40, 0.19), macro.g);
     grass *= 0.86 + 0.28 * mid.b + 0.2 * (fine.a - 0.5) + nearF * 0.25 * (closeA - 0.5);
     vec3 albedo = grass;
+#ifdef HAS_AIRFIELD
     if (v_airfield > 0.3) {
         // Mown airfield grass: lighter, with mowing stripes 6 m wide along x.
         vec3 mown = vec3(0.29, 0.40, 0.16) * (0.97 + 0.05 * step(0.5, fract(w.y / 12.0)) + 0.2 * (fine.b - 0.5) + nearF * 0.2 * (closeA - 0.5));
         albedo = mix(grass, mown, smoothstep(0.3, 0.9, v_airfield));
     }
+#endif
 
     float jitter = (mid.b - 0.5) * 0.7 + (fine.g - 0.5) * 0.35;
+#ifdef HAS_FIELD
     float wField = smoothstep(0.40, 0.60, v_cover.g + jitter);
+    albedo = mix(albedo, fieldColour(w, mid, dist), wField);
+#endif
+#ifdef HAS_FOREST
     float wForest = smoothstep(0.40, 0.60, v_cover.r + jitter);
-    float wRock = smoothstep(0.35, 0.65, v_cover.b + jitter);
-    float wWater = smoothstep(0.45, 0.55, v_cover.a + jitter * 0.3);
-
-    if (wField > 0.0) albedo = mix(albedo, fieldColour(w, mid, dist), wField);
-    if (wForest > 0.0) {
+    {
         // Forest: dark crowns with bright and shadowed clumps.
         vec4 crowns = texture2D(u_noise, w / 7.0);
         float canopy = mix(0.5, crowns.a * crowns.b * 1.6, 1.0 - smoothstep(200.0, 1500.0, dist));
         vec3 forest = vec3(0.08, 0.16, 0.06) * (0.55 + 0.8 * canopy + 0.3 * mid.g);
         albedo = mix(albedo, forest, wForest);
     }
-    if (wRock > 0.0) {
+#endif
+#ifdef HAS_ROCK
+    float wRock = smoothstep(0.35, 0.65, v_cover.b + jitter);
+    {
         vec3 rock = mix(vec3(0.42, 0.40, 0.37), vec3(0.58, 0.55, 0.50), fine.g) * (0.8 + 0.35 * mid.a);
         albedo = mix(albedo, rock, wRock);
     }
+#endif
 
     vec3 n = normalize(v_normal);
     vec3 c = lit(albedo, n);
-    if (wWater > 0.0) {
+#ifdef HAS_WATER
+    float wWater = smoothstep(0.45, 0.55, v_cover.a + jitter * 0.3);
+    {
         // Water: dark body, sky reflected by Fresnel, a glint of the sun, small ripples.
         vec3 v = normalize(-v_eyePos);
         vec3 wn = normalize(u_upEye + 0.03 * (fine.r - 0.5) * vec3(1.0, 0.0, 0.0) + 0.03 * (fine.g - 0.5) * vec3(0.0, 0.0, 1.0));
@@ -83,5 +95,6 @@ void main() {
         water += u_sunColour * pow(max(dot(refl, u_sunEye), 0.0), 300.0) * 2.0;
         c = mix(c, water, wWater);
     }
+#endif
     gl_FragColor = vec4(toDisplay(applyFog(c, v_fog)), 1.0);
 }

@@ -19,3 +19,7 @@ if(benchmark_FOUND AND NOT FLIGHTSIM_SANITIZE)
   add_executable(bench_render src/bench_render.cpp)
   target_link_libraries(bench_render PRIVATE PkgConfig::OSMESA flightsim_offscreen benchmark::benchmark flightsim_options)
 endif()
+
+# Instructions per frame under callgrind (src/frame_profile.cpp says how).
+add_executable(frame_profile src/frame_profile.cpp)
+target_link_libraries(frame_profile PRIVATE PkgConfig::OSMESA flightsim_offscreen flightsim_options)

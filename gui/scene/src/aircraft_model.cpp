@@ -126,14 +126,18 @@ osg::ref_ptr<osg::Node> propeller_blades() {
   return geode(b);
 }
 
+// A turning propeller: a faint blur over most of the disc and a denser ring where the blade tips
+// sweep. From the seat it lies across the view ahead, where a dense disc read as a grey dome.
 osg::ref_ptr<osg::Node> propeller_disc() {
   MeshBuilder b;
   constexpr int kSides = 32;
+  constexpr float kRadius = 0.95f, kRingFrom = 0.82f * kRadius;
+  const osg::Vec4 blur(0.2f, 0.2f, 0.2f, 0.035f), tips(0.25f, 0.25f, 0.25f, 0.09f);
+  auto at = [](double a, float r) { return osg::Vec3(1.95f, r * static_cast<float>(std::cos(a)), r * static_cast<float>(std::sin(a))); };
   for (int k = 0; k < kSides; ++k) {
     const double a0 = 2 * std::numbers::pi * k / kSides, a1 = 2 * std::numbers::pi * (k + 1) / kSides;
-    const osg::Vec3 c(1.95f, 0, 0), p0(1.95f, 0.95f * std::cos(a0), 0.95f * std::sin(a0)),
-        p1(1.95f, 0.95f * std::cos(a1), 0.95f * std::sin(a1));
-    b.triangle(c, p1, p0, osg::Vec4(0.2f, 0.2f, 0.2f, 0.22f));
+    b.triangle(osg::Vec3(1.95f, 0, 0), at(a1, kRingFrom), at(a0, kRingFrom), blur);
+    b.quad(at(a0, kRingFrom), at(a1, kRingFrom), at(a1, kRadius), at(a0, kRadius), tips);
   }
   osg::ref_ptr<osg::Geode> g = geode(b);
   make_translucent(g->getOrCreateStateSet());

@@ -42,6 +42,7 @@ osg::ref_ptr<osg::Group> exterior_group() {
   osg::ref_ptr<osg::Group> g = new osg::Group;
   g->setNodeMask(kMaskExterior);
   g->getOrCreateStateSet()->setAttributeAndModes(new osg::CullFace(osg::CullFace::BACK));
+  g->getOrCreateStateSet()->setDefine("SHINY");  // the specular sheen of paint and glass (object.frag)
   return g;
 }
 
@@ -57,6 +58,9 @@ void make_translucent(osg::StateSet* ss) {
   ss->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false));
   ss->setMode(GL_CULL_FACE, osg::StateAttribute::OFF | osg::StateAttribute::OVERRIDE);
   ss->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
+  // At the top level, after the terrain and the sky, even under the aircraft's own early bin
+  // (a nested bin would be drawn within it, before the sky covers the disc).
+  ss->setNestRenderBins(false);
 }
 
 void make_light(osg::StateSet* ss) { ss->addUniform(new osg::Uniform("u_emissive", 1.0f)); }

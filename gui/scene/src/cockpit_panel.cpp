@@ -94,6 +94,24 @@ CockpitPanel::CockpitPanel(const instruments::PanelSpec& spec, const PanelPlacem
   root_->addChild(b.get());
 }
 
+namespace {
+
+// The flaps' dial: the needle from 2 o'clock (up) through 90 deg to full travel, a mark and a
+// number every 10 deg of flap (the 2-D gauge's marks), the value being the flaps' fraction.
+instruments::DialScale flaps_scale(double travel_rad) {
+  instruments::DialScale s;
+  const double travel_deg = travel_rad > 0.0 ? travel_rad / kDeg : 30.0;
+  s.min = 0.0;
+  s.max = 1.0;
+  s.start_deg = 60.0;
+  s.sweep_deg = 90.0;
+  s.major = s.label_every = 10.0 / travel_deg;
+  s.label_unit = 1.0 / travel_deg;  // a label reads degrees of flap
+  return s;
+}
+
+}  // namespace
+
 void CockpitPanel::build(Gauge& g) {
   const double R = g.radius_m;
   g.place = new osg::MatrixTransform(g.face_to_body);
@@ -142,8 +160,15 @@ void CockpitPanel::build(Gauge& g) {
     add_moving_part(gauges::turn_symbol, R);
     add_moving_part(gauges::dial_face, 0.055 * R);  // the ball: a small black disc in its tube
   } else if (k == InstrumentKind::FlapsTrim) {
+    const instruments::DialScale s = flaps_scale(g.spec.flap_travel_rad);
+    gauges::dial_scale(face, s, R);
+    gauges::dial_labels(face, s, R);
     add_moving(gauges::needle(0.80 * R, 0.06 * R, 0.1 * R, kNeedle, 0.0015));
   } else if (k == InstrumentKind::WarningLight) {
+    // The unlit lens in its grey frame on the face (without it the face is an empty black dial);
+    // the lit lamp is moved out in front of it.
+    face.box(osg::Vec3(-0.58f * R, -0.38f * R, 0.0001f), osg::Vec3(0.58f * R, 0.38f * R, 0.0005f), osg::Vec4(0.45f, 0.45f, 0.45f, 1));
+    face.box(osg::Vec3(-0.5f * R, -0.3f * R, 0.0002f), osg::Vec3(0.5f * R, 0.3f * R, 0.0008f), osg::Vec4(0.30f, 0.06f, 0.04f, 1));
     osg::ref_ptr<osg::MatrixTransform> t = new osg::MatrixTransform;  // lit: moved out of the face
     MeshBuilder lamp;
     lamp.box(osg::Vec3(-0.5f * R, -0.3f * R, -0.004f), osg::Vec3(0.5f * R, 0.3f * R, 0.0f), osg::Vec4(1.0f, 0.15f, 0.08f, 1));
@@ -181,7 +206,9 @@ void CockpitPanel::show(Gauge& g, const instruments::Indications& in) const {
       g.moving[1]->setMatrix(osg::Matrixd::translate(u, -0.48 * R, 0.0008));
       return;
     }
-    case InstrumentKind::FlapsTrim: gauges::point(g.moving[0].get(), 90.0 + 60.0 * in.flaps); return;
+    case InstrumentKind::FlapsTrim:
+      gauges::point(g.moving[0].get(), flaps_scale(g.spec.flap_travel_rad).angle_deg(in.flaps));
+      return;
     case InstrumentKind::WarningLight: {
       const bool lit = (in.warnings & warning_mask(g.spec.warning)) != 0;
       g.moving[0]->setMatrix(osg::Matrixd::translate(0.0, 0.0, lit ? 0.005 : -0.01));

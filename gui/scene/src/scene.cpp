@@ -74,6 +74,7 @@ Scene::Scene(const SceneOptions& o)
   use_program(objects.get(), shaders_.program("object").get());
   osg::ref_ptr<osg::Group> airfield = make_airfield(*terrain_, frame_);
   airfield->getOrCreateStateSet()->addUniform(new osg::Uniform("u_noiseAmount", 1.0f));
+  airfield->getOrCreateStateSet()->setDefine("PAVING");  // shaders/object.frag
   objects->addChild(airfield.get());
   if (o.buildings) {
     osg::ref_ptr<osg::Group> buildings = make_buildings(*terrain_, frame_);
@@ -97,6 +98,11 @@ Scene::Scene(const SceneOptions& o)
   panel_ = std::make_unique<CockpitPanel>(panel_of({}), seat_.panel);
   cockpit_->addChild(panel_->node());
   objects->addChild(cockpit_.get());
+  // The aircraft and its cockpit first (before the paint, bin -3): in the cockpit view the panel
+  // and the cabin hide a third of the screen, and the depth test then rejects the runway and the
+  // terrain behind them before they are shaded.
+  for (osg::Node* n : {static_cast<osg::Node*>(vehicle_.get()), static_cast<osg::Node*>(cockpit_.get())})
+    n->getOrCreateStateSet()->setRenderBinDetails(-10, "RenderBin");
   root_->addChild(objects.get());
   tower_eye_ = tower_eye(*terrain_, frame_);
 }

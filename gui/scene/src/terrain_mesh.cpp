@@ -9,6 +9,7 @@
 #include <osg/Geode>
 #include <osg/Geometry>
 #include <osg/LOD>
+#include <osg/StateSet>
 
 namespace flightsim::scene {
 namespace {
@@ -83,6 +84,24 @@ osg::ref_ptr<osg::Geometry> make_tile(const fdm::HeightfieldTerrain& t, const Lo
   return make_geometry(v.get(), nrm.get(), col.get(), tc.get(), tris.get());
 }
 
+// The covers a tile's nodes hold, as the terrain shader's defines (HAS_FIELD and so on):
+// llvmpipe runs both sides of a branch (its masked SIMD lanes skip nothing), so a cover's work is
+// compiled only into the tiles that show it. Without the define a tile also loses the few specks
+// that the borders' jitter raises of a cover none of its nodes holds.
+void set_cover_defines(osg::StateSet* ss, const fdm::HeightfieldTerrain& t, int i0, int j0, int i1, int j1) {
+  using fdm::LandCover;
+  bool has[6] = {};
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) has[static_cast<int>(t.node_cover(i, j))] = true;
+  const std::pair<LandCover, const char*> kDefines[] = {{LandCover::Field, "HAS_FIELD"},
+                                                        {LandCover::Forest, "HAS_FOREST"},
+                                                        {LandCover::Rock, "HAS_ROCK"},
+                                                        {LandCover::Water, "HAS_WATER"},
+                                                        {LandCover::Airfield, "HAS_AIRFIELD"}};
+  for (const auto& [cover, name] : kDefines)
+    if (has[static_cast<int>(cover)]) ss->setDefine(name);
+}
+
 }  // namespace
 
 osg::ref_ptr<osg::Group> make_terrain_mesh(const fdm::HeightfieldTerrain& t, const LocalFrame& frame,
@@ -99,6 +118,7 @@ osg::ref_ptr<osg::Group> make_terrain_mesh(const fdm::HeightfieldTerrain& t, con
       for (const TerrainLevel& l : kTerrainLevels)
         if ((i1 - i0) % l.step == 0 && (j1 - j0) % l.step == 0) levels.push_back(l);
       osg::ref_ptr<osg::LOD> tile = new osg::LOD;
+      set_cover_defines(tile->getOrCreateStateSet(), t, i0, j0, i1, j1);
       for (std::size_t k = 0; k < levels.size(); ++k) {
         osg::ref_ptr<osg::Geode> g = new osg::Geode;
         g->addDrawable(make_tile(t, frame, i0, j0, i1, j1, levels[k].step, levels[k].skirt_cells * cell).get());
