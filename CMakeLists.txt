@@ -12,6 +12,9 @@ option(FLIGHTSIM_BUILD_GUI "Build the scene (OSG), input (SDL2) and desktop (Qt)
 # The OSG scene and its renderer are single-threaded: the tsan preset leaves them out (they are the
 # heaviest part of the build, and llvmpipe's own threads are not instrumented anyway).
 option(FLIGHTSIM_BUILD_SCENE "Build the OSG scene and the offscreen renderer (with FLIGHTSIM_BUILD_GUI)" ON)
+# The test programs of single-threaded code (the FDM's, the command line's, the instruments'): the
+# tsan preset leaves them out, as ThreadSanitizer has nothing to check in them.
+option(FLIGHTSIM_BUILD_SEQUENTIAL_TESTS "Build the test programs of single-threaded code" ON)
 option(FLIGHTSIM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 set(FLIGHTSIM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address;undefined or thread")
 set(FLIGHTSIM_REFDATA_DIR "${CMAKE_SOURCE_DIR}/../shared/refdata" CACHE PATH

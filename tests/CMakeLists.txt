@@ -6,6 +6,11 @@ if(NOT EXISTS "${FLIGHTSIM_REFDATA_DIR}/README.md")
                       "the tests need ../shared/refdata beside the clone.")
 endif()
 
+# The test programs themselves at -O1 in the optimised builds: they compile in two thirds of the
+# time, and the code under test keeps the build's own optimisation (the libraries are built
+# elsewhere). GCC changes no floating-point result between -O levels without -ffast-math.
+add_compile_options($<$<CONFIG:Release>:-O1>)
+
 # Support code shared by the test programs: reading the reference CSV files.
 add_library(test_support STATIC support/refdata.cpp support/c172_propulsion.cpp)
 target_include_directories(test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -16,10 +21,12 @@ target_compile_definitions(test_support PUBLIC
   FLIGHTSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # One program for the FDM unit and validation tests (tests/fdm/*.cpp).
-file(GLOB FDM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fdm/*.cpp)
-add_executable(fdm_tests ${FDM_TEST_SOURCES})
-target_link_libraries(fdm_tests PRIVATE test_support fdm GTest::gtest_main flightsim_options)
-gtest_discover_tests(fdm_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "fdm")
+if(FLIGHTSIM_BUILD_SEQUENTIAL_TESTS)
+  file(GLOB FDM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fdm/*.cpp)
+  add_executable(fdm_tests ${FDM_TEST_SOURCES})
+  target_link_libraries(fdm_tests PRIVATE test_support fdm GTest::gtest_main flightsim_options)
+  gtest_discover_tests(fdm_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "fdm")
+endif()
 
 # The real-time runtime: pacing with an injected clock, the lock-free channels, the FDM thread
 # (tests/rt/*.cpp). Also run under the tsan preset.
@@ -31,15 +38,21 @@ if(RT_TEST_SOURCES)
 endif()
 
 # The command-line interface (tests/cli/*.cpp).
-file(GLOB CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-add_executable(cli_tests ${CLI_TEST_SOURCES})
-target_link_libraries(cli_tests PRIVATE test_support flightsim_cli flightsim_paths GTest::gtest_main flightsim_options)
-gtest_discover_tests(cli_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "cli")
+if(FLIGHTSIM_BUILD_SEQUENTIAL_TESTS)
+  file(GLOB CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+  add_executable(cli_tests ${CLI_TEST_SOURCES})
+  target_link_libraries(cli_tests PRIVATE test_support flightsim_cli flightsim_paths GTest::gtest_main
+                        flightsim_options)
+  gtest_discover_tests(cli_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "cli")
+endif()
 
 # Suites of the other parts, each in its own folder with its own CMakeLists.txt.
 foreach(part record scene input instruments controls window packaging)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     if((part STREQUAL "scene" OR part STREQUAL "window" OR part STREQUAL "packaging") AND NOT FLIGHTSIM_BUILD_SCENE)
+      continue()
+    endif()
+    if(part STREQUAL "instruments" AND NOT FLIGHTSIM_BUILD_SEQUENTIAL_TESTS)
       continue()
     endif()
     if(part STREQUAL "packaging" AND FLIGHTSIM_SANITIZE)  # only a release build is packaged
@@ -51,6 +64,6 @@ foreach(part record scene input instruments controls window packaging)
   endif()
 endforeach()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt AND (FLIGHTSIM_BUILD_SEQUENTIAL_TESTS OR FLIGHTSIM_FUZZ))
   add_subdirectory(fuzz)
 endif()
