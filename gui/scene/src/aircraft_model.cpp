@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include <osg/Geode>
+#include <osg/Point>
 
 #include "aircraft_shapes.h"
 
@@ -144,12 +145,34 @@ osg::ref_ptr<osg::Node> propeller_disc() {
   return g;
 }
 
+// The lights' glow: a point a few pixels across at each lens, so that the lights read from the
+// tower or a distant chase, where the lens itself is under a pixel.
+osg::ref_ptr<osg::Drawable> nav_light_glow(const std::vector<std::pair<osg::Vec3, osg::Vec4>>& lights) {
+  osg::ref_ptr<osg::Vec3Array> at = new osg::Vec3Array, up = new osg::Vec3Array;
+  osg::ref_ptr<osg::Vec4Array> colour = new osg::Vec4Array;
+  osg::ref_ptr<osg::Vec2Array> uv = new osg::Vec2Array;
+  for (const auto& [p, c] : lights) {
+    at->push_back(p);
+    colour->push_back(c);
+  }
+  up->resize(at->size(), osg::Vec3(0, 0, -1));
+  uv->resize(at->size(), osg::Vec2(0, 0));
+  osg::ref_ptr<osg::Geometry> g = make_geometry(at.get(), up.get(), colour.get(), uv.get(),
+                                                new osg::DrawArrays(GL_POINTS, 0, static_cast<GLsizei>(at->size())));
+  g->getOrCreateStateSet()->setAttributeAndModes(new osg::Point(4.0f));
+  return g;
+}
+
 osg::ref_ptr<osg::Node> nav_lights() {
   MeshBuilder b;
-  b.box(osg::Vec3(0.25f, -5.56f, -1.13f), osg::Vec3(0.40f, -5.50f, -1.07f), osg::Vec4(1.0f, 0.1f, 0.05f, 1));
-  b.box(osg::Vec3(0.25f, 5.50f, -1.13f), osg::Vec3(0.40f, 5.56f, -1.07f), osg::Vec4(0.1f, 1.0f, 0.2f, 1));
-  b.box(osg::Vec3(-5.86f, -0.03f, -0.45f), osg::Vec3(-5.80f, 0.03f, -0.39f), osg::Vec4(1, 1, 1, 1));
+  const osg::Vec4 red(1.0f, 0.1f, 0.05f, 1), green(0.1f, 1.0f, 0.2f, 1), white(1, 1, 1, 1);
+  b.box(osg::Vec3(0.25f, -5.56f, -1.13f), osg::Vec3(0.40f, -5.50f, -1.07f), red);
+  b.box(osg::Vec3(0.25f, 5.50f, -1.13f), osg::Vec3(0.40f, 5.56f, -1.07f), green);
+  b.box(osg::Vec3(-5.86f, -0.03f, -0.45f), osg::Vec3(-5.80f, 0.03f, -0.39f), white);
   osg::ref_ptr<osg::Geode> g = geode(b);
+  g->addDrawable(nav_light_glow({{osg::Vec3(0.33f, -5.57f, -1.10f), red},
+                                 {osg::Vec3(0.33f, 5.57f, -1.10f), green},
+                                 {osg::Vec3(-5.87f, 0, -0.42f), white}}).get());
   make_light(g->getOrCreateStateSet());
   return g;
 }

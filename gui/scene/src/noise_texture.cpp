@@ -55,7 +55,7 @@ osg::ref_ptr<osg::Texture2D> make_noise_texture() {
   osg::ref_ptr<osg::Texture2D> t = new osg::Texture2D(img.get());
   t->setWrap(osg::Texture::WRAP_S, osg::Texture::REPEAT);
   t->setWrap(osg::Texture::WRAP_T, osg::Texture::REPEAT);
-  t->setFilter(osg::Texture::MIN_FILTER, osg::Texture::LINEAR_MIPMAP_LINEAR);
+  t->setFilter(osg::Texture::MIN_FILTER, osg::Texture::LINEAR_MIPMAP_NEAREST);
   t->setFilter(osg::Texture::MAG_FILTER, osg::Texture::LINEAR);
   return t;
 }

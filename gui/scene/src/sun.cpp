@@ -38,11 +38,13 @@ SkyLight sky_light(const osg::Vec3d& sun_enu) {
   SkyLight L;
   const osg::Vec3 warm(1.0f, 0.52f, 0.22f), white(1.0f, 0.96f, 0.88f);
   L.sun_colour = mix(white, warm, low) * (1.15f * smooth(-0.02f, 0.06f, e));
-  const osg::Vec3 night_sky(0.006f, 0.009f, 0.022f);
+  // A clear night's sky and its light on the ground (starlight, airglow, the towns' glow): dark,
+  // but enough that the ground, trees and an aircraft read against it.
+  const osg::Vec3 night_sky(0.012f, 0.018f, 0.042f);
   L.zenith = mix(mix(night_sky, osg::Vec3(0.10f, 0.14f, 0.32f), twilight), osg::Vec3(0.16f, 0.36f, 0.74f), day);
   L.horizon_sun = mix(mix(night_sky * 1.5f, osg::Vec3(0.95f, 0.50f, 0.28f), twilight), osg::Vec3(0.78f, 0.85f, 0.94f), day);
   L.horizon_away = mix(mix(night_sky * 1.5f, osg::Vec3(0.32f, 0.30f, 0.45f), twilight), osg::Vec3(0.66f, 0.76f, 0.90f), day);
-  L.ambient = mix(mix(osg::Vec3(0.025f, 0.03f, 0.05f), osg::Vec3(0.22f, 0.19f, 0.25f), twilight),
+  L.ambient = mix(mix(osg::Vec3(0.06f, 0.07f, 0.10f), osg::Vec3(0.22f, 0.19f, 0.25f), twilight),
                   osg::Vec3(0.40f, 0.43f, 0.47f), day);
   L.ground_haze = mix(L.horizon_away, osg::Vec3(0.33f, 0.36f, 0.33f), 0.7f) * (0.3f + 0.7f * twilight);
   L.night = 1.0f - smooth(-0.12f, 0.02f, e);
