@@ -79,7 +79,8 @@ fdm::record::Progress progress_to(std::ostream& err, std::size_t frames, const c
 }
 
 int verify(const Args& a, std::ostream& out, std::ostream& err) {
-  const auto rec = read_with_warnings(a.file, err);
+  auto rec = read_with_warnings(a.file, err);
+  rec.header = fdm::record::located(rec.header, a.file);
   const auto vehicle = fdm::record::check_vehicle_file(rec.header);
   if (vehicle != fdm::record::VehicleFileStatus::Matches)
     err << "flightsim: warning: vehicle file " << rec.header.vehicle_file << " is " << to_string(vehicle) << "\n";
@@ -119,7 +120,7 @@ void print_commands(const fdm::record::Recording& rec, std::ostream& out) {
 
 int info(const Args& a, std::ostream& out, std::ostream& err) {
   const auto rec = read_with_warnings(a.file, err);
-  const auto& h = rec.header;
+  const auto h = fdm::record::located(rec.header, a.file);  // where the files are found from here
   out << "file       " << a.file.string() << " (" << rec.file_bytes << " bytes, format version " << fdm::record::kVersion << ")\n"
       << "aircraft   " << h.aircraft << "\n"
       << "vehicle    " << h.vehicle_file << " (" << to_string(fdm::record::check_vehicle_file(h)) << ")\n"
@@ -183,7 +184,8 @@ int export_to(const Args& a, std::ostream& out, std::ostream& err) {
   const std::filesystem::path path = to->second, part = path.string() + ".part";
   std::ofstream o(part);
   if (!o) throw fdm::FileError(path, 0, "", "a writable file", "none");
-  const std::size_t frames = writer->second(rec, fdm::record::load_simulation(rec.header), o, opt);
+  const std::size_t frames =
+      writer->second(rec, fdm::record::load_simulation(fdm::record::located(rec.header, a.file)), o, opt);
   o.close();
   if (!o) throw fdm::FileError(path, 0, "", "a complete write", "an I/O error");
   std::filesystem::rename(part, path);

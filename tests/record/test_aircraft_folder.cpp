@@ -6,6 +6,8 @@
 #include <fstream>
 
 #include "fdm/record/session.h"
+#include "fdm/scenario.h"
+#include "fdm/vehicle_reader.h"
 #include "fixtures.h"
 
 namespace {
@@ -68,6 +70,37 @@ TEST(AircraftFolder, NoneWhenTheVehicleFileIsNowhere) {
     EXPECT_FALSE(fdm::record::aircraft_folder(header_with(""), "f.flrec"));
     EXPECT_FALSE(fdm::record::aircraft_folder(header_with(t.root / "aircraft"), "f.flrec"));  // a folder, not a file
   });
+}
+
+TEST(Located, TheScenarioAndVehicleFilesAreFoundBesideTheRecordingFromAnotherFolder) {
+  const Tree t;
+  std::ofstream(t.root / "flights" / "hover.xml") << "<scenario/>\n";
+  fdm::record::RecordingHeader h = header_with("../aircraft/r44/aircraft.xml");  // relative to flights/
+  h.scenario_file = "hover.xml";
+  in_folder(t.root, [&] {  // neither path is right from here; both are from the recording's folder
+    const auto l = fdm::record::located(h, "flights/f.flrec");
+    EXPECT_EQ(fs::path(l.vehicle_file), fs::path("flights/../aircraft/r44/aircraft.xml"));
+    EXPECT_EQ(fs::path(l.scenario_file), fs::path("flights/hover.xml"));
+    EXPECT_TRUE(fs::is_regular_file(l.vehicle_file));
+  });
+  in_folder(t.root / "aircraft", [&] {  // found nowhere: the recorded paths are kept, to be named
+    const auto l = fdm::record::located(h, "f.flrec");
+    EXPECT_EQ(l.vehicle_file, h.vehicle_file);
+    EXPECT_EQ(l.scenario_file, h.scenario_file);
+  });
+}
+
+TEST(Located, TheRecorderWritesAbsolutePathsSoAReplayWorksFromAnyFolder) {
+  fdm::Scenario sc;
+  fdm::record::RecordingHeader h;
+  in_folder(FLIGHTSIM_DATA_DIR, [&] {
+    sc = fdm::load_scenario("scenarios/c172/cruise.xml");  // a relative path
+    h = fdm::record::header_for(sc, "scenarios/c172/cruise.xml", *fdm::load_vehicle(sc.vehicle_file));
+  });
+  EXPECT_TRUE(fs::path(h.scenario_file).is_absolute()) << h.scenario_file;
+  EXPECT_TRUE(fs::path(h.vehicle_file).is_absolute()) << h.vehicle_file;
+  EXPECT_EQ(fdm::record::check_vehicle_file(h), fdm::record::VehicleFileStatus::Matches);  // from here too
+  EXPECT_TRUE(fs::equivalent(h.scenario_file, fs::path(FLIGHTSIM_DATA_DIR) / "scenarios/c172/cruise.xml"));
 }
 
 }  // namespace

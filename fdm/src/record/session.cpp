@@ -18,17 +18,27 @@ std::optional<FileChecksum> checksum_file(const std::filesystem::path& file) {
   return FileChecksum{crc32(bytes), bytes.size()};
 }
 
+namespace {
+std::string absolute_path(const std::filesystem::path& p) {
+  std::error_code ec;
+  const std::filesystem::path a = p.empty() ? p : std::filesystem::absolute(p, ec);
+  return (ec ? p : a.lexically_normal()).string();
+}
+}  // namespace
+
 RecordingHeader header_for(const Scenario& sc, const std::filesystem::path& scenario_file, const Vehicle& vehicle,
                            const rt::RuntimeConfig& config) {
   RecordingHeader h;
   h.aircraft = vehicle.name();
-  h.vehicle_file = sc.vehicle_file.string();
+  // Absolute, so that the recording replays from any folder on this machine (located() also
+  // looks beside the recording, for one moved with its aircraft and scenario files).
+  h.vehicle_file = absolute_path(sc.vehicle_file);
   if (const auto sum = checksum_file(sc.vehicle_file)) {
     h.vehicle_crc32 = sum->crc32;
     h.vehicle_bytes = sum->bytes;
   }
   h.scenario = sc.name;
-  h.scenario_file = scenario_file.string();
+  h.scenario_file = absolute_path(scenario_file);
   if (const auto sum = checksum_file(scenario_file)) {
     h.scenario_crc32 = sum->crc32;
     h.scenario_bytes = sum->bytes;
@@ -66,16 +76,31 @@ const char* to_string(VehicleFileStatus s) {
   return "?";
 }
 
-std::optional<std::filesystem::path> aircraft_folder(const RecordingHeader& h, const std::filesystem::path& recording_file) {
-  const std::filesystem::path vehicle = h.vehicle_file;
-  if (vehicle.empty()) return std::nullopt;
-  std::vector<std::filesystem::path> candidates{vehicle};
-  if (vehicle.is_relative()) candidates.push_back(recording_file.parent_path() / vehicle);
+namespace {
+// A path the recorder wrote, as written, else (when relative) from the recording's folder.
+std::optional<std::filesystem::path> find_recorded(const std::filesystem::path& recorded,
+                                                   const std::filesystem::path& recording_file) {
+  if (recorded.empty()) return std::nullopt;
+  std::vector<std::filesystem::path> candidates{recorded};
+  if (recorded.is_relative()) candidates.push_back(recording_file.parent_path() / recorded);
   for (const auto& c : candidates) {
     std::error_code ec;
-    if (std::filesystem::is_regular_file(c, ec)) return c.parent_path().empty() ? "." : c.parent_path().lexically_normal();
+    if (std::filesystem::is_regular_file(c, ec)) return c;
   }
   return std::nullopt;
+}
+}  // namespace
+
+std::optional<std::filesystem::path> aircraft_folder(const RecordingHeader& h, const std::filesystem::path& recording_file) {
+  const auto vehicle = find_recorded(h.vehicle_file, recording_file);
+  if (!vehicle) return std::nullopt;
+  return vehicle->parent_path().empty() ? "." : vehicle->parent_path().lexically_normal();
+}
+
+RecordingHeader located(RecordingHeader h, const std::filesystem::path& recording_file) {
+  if (const auto v = find_recorded(h.vehicle_file, recording_file)) h.vehicle_file = v->string();
+  if (const auto s = find_recorded(h.scenario_file, recording_file)) h.scenario_file = s->string();
+  return h;
 }
 
 namespace {

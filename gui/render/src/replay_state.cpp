@@ -25,7 +25,7 @@ ReplayFrame replay_frame_at(const std::filesystem::path& recording, double time_
   if (!out.aircraft_dir)
     warnings << recording.string() << ": the aircraft folder of " << rec->header.aircraft << " (vehicle file "
              << rec->header.vehicle_file << ") cannot be found: drawn as the default aircraft\n";
-  const fdm::record::Player player(rec, fdm::record::load_simulation(rec->header));
+  const fdm::record::Player player(rec, fdm::record::load_simulation(fdm::record::located(rec->header, recording)));
   out.snapshot = player.snapshot_at(time_s);
   return out;
 }

@@ -168,7 +168,7 @@ bool MainWindow::fly_scenario(const std::filesystem::path& file, const FlightSet
 bool MainWindow::open_replay(const std::filesystem::path& file) {
   try {
     auto rec = std::make_shared<const fdm::record::Recording>(fdm::record::read_recording(file));
-    auto player = std::make_unique<fdm::record::Player>(rec, fdm::record::load_simulation(rec->header));
+    auto player = std::make_unique<fdm::record::Player>(rec, fdm::record::load_simulation(fdm::record::located(rec->header, file)));
     session_.reset();
     recording_ = rec;
     player_ = std::move(player);

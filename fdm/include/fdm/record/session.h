@@ -37,6 +37,12 @@ const char* to_string(VehicleFileStatus s);
 /// file is in neither.
 std::optional<std::filesystem::path> aircraft_folder(const RecordingHeader& h, const std::filesystem::path& recording_file);
 
+/// The header with its vehicle and scenario files found as aircraft_folder finds the vehicle file
+/// (as written; then from the folder of `recording_file` when relative), so that a recording
+/// opened from another folder replays. A file found in neither place keeps its recorded path
+/// (loading it then names that path).
+RecordingHeader located(RecordingHeader h, const std::filesystem::path& recording_file);
+
 /// The environment and the simulation, at its initial conditions, that the header describes.
 /// The terrain comes from the header's scenario file (FileError if it cannot be read), flat
 /// without one.
