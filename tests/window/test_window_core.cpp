@@ -240,6 +240,16 @@ TEST(StatusText, FaultAndCrashSayWhatAndWhen) {
   fdm::rt::Event over{fdm::rt::EventKind::Overspeed, 1.0, 163.0 * 0.514444, 158.0 * 0.514444};
   EXPECT_FALSE(is_crash(over));
   EXPECT_NE(event_text(over).find("163 KIAS (never exceed 158 KIAS)"), std::string::npos) << event_text(over);
+  // The gear's crash kinds say what happened in the units a pilot reads.
+  const fdm::rt::Event strut{fdm::rt::EventKind::StrutOverTravel, 2.0, 0.0812, 0.0762};
+  EXPECT_TRUE(is_crash(strut));
+  EXPECT_NE(event_text(strut).find("strut bottomed out (compressed 81 mm; its stroke is 76 mm)"), std::string::npos)
+      << event_text(strut);
+  const fdm::rt::Event hard{fdm::rt::EventKind::HardLanding, 3.0, 3.048, 2.0};
+  EXPECT_NE(event_text(hard).find("sinking at 3.0 m/s (600 ft/min; the gear takes 2.0 m/s)"), std::string::npos)
+      << event_text(hard);
+  EXPECT_NE(event_text({fdm::rt::EventKind::StructureStrike, 4.0, 1.5, 0.0}).find("airframe struck the ground"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@ namespace flightsim::window {
 namespace {
 
 constexpr double kKnotMps = 0.514444;
+constexpr double kFootM = 0.3048;
 
 template <typename... A>
 std::string format(const char* f, A... a) {
@@ -66,7 +67,15 @@ std::string event_text(const fdm::rt::Event& e) {
                     e.limit / kKnotMps);
     case fdm::rt::EventKind::GroundImpact:
       return format("Crash at t = %.1f s: the aircraft hit the ground descending at %.1f m/s.", e.time_s, e.value);
-    default:  // the crash kinds the FDM adds (a gear limit): named by their value and limit
+    case fdm::rt::EventKind::HardLanding:
+      return format("Hard landing at t = %.1f s: touched down sinking at %.1f m/s (%.0f ft/min; the gear takes %.1f m/s).",
+                    e.time_s, e.value, e.value / kFootM * 60.0, e.limit);
+    case fdm::rt::EventKind::StructureStrike:
+      return format("Crash at t = %.1f s: the airframe struck the ground descending at %.1f m/s.", e.time_s, e.value);
+    case fdm::rt::EventKind::StrutOverTravel:
+      return format("Crash at t = %.1f s: a landing-gear strut bottomed out (compressed %.0f mm; its stroke is %.0f mm).",
+                    e.time_s, e.value * 1e3, e.limit * 1e3);
+    default:  // a kind added to the FDM later: named by its value and limit
       return format("Crash at t = %.1f s: %.3g beyond the limit of %.3g.", e.time_s, e.value, e.limit);
   }
 }
