@@ -120,6 +120,29 @@ TEST(RenderCockpit, TheAirspeedNeedlePointsAtTheSnapshotsAirspeed) {
   EXPECT_GT(bright, 100);
 }
 
+// The C172's flaps indicator has a scale (it had none): a bright mark at every 10 deg of flap on
+// the quarter turn from 60 deg (up) to 150 deg (full, 30 deg), the face dark where no mark is
+// (the opposite quarter); and the needle at half flaps points half way, at 105 deg.
+TEST(RenderCockpit, TheFlapsIndicatorHasAScaleAndItsNeedleShowsTheFlaps) {
+  GaugeShot shot("c172", InstrumentKind::FlapsTrim);
+  ASSERT_NE(shot.gauge, nullptr) << "the C172's panel.xml has a flaps indicator";
+  const osg::Vec2d c = shot.project(0, 0), edge = shot.project(shot.gauge->radius_m, 0);
+  const double R_px = (edge - c).length();
+  ASSERT_GT(R_px, 25.0) << "the dial fills the picture";
+  shot.snapshot.surfaces.flaps = 0.5;
+  osg::ref_ptr<osg::Image> img = shot.render();
+  // The major ticks run from 0.78 to 0.97 radii, 0.045 radii wide: sample their middle, 0.87.
+  auto at = [&](double angle_deg) {
+    const double a = angle_deg * kDeg;
+    return brightness(pixel(*img, static_cast<int>(c.x() + 0.87 * R_px * std::sin(a)),
+                            static_cast<int>(c.y() - 0.87 * R_px * std::cos(a))));
+  };
+  for (double mark : {60.0, 90.0, 120.0, 150.0}) EXPECT_GT(at(mark), 360) << "a mark at " << mark << " deg";
+  for (double none : {240.0, 270.0, 300.0}) EXPECT_LT(at(none), 200) << "no mark at " << none << " deg";
+  // As for the airspeed needle: within 3 deg (half a pixel at 10 px).
+  EXPECT_NEAR(angle_diff_deg(needle_angle_deg(*img, c, R_px), 105.0), 0.0, 3.0);
+}
+
 // The R44's dual tachometer: the engine and rotor needles at their own percentages.
 TEST(RenderCockpit, TheR44sTachometerNeedlesShowEngineAndRotorRpm) {
   GaugeShot shot("r44", InstrumentKind::DualTachometer);
