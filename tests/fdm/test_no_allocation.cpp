@@ -23,6 +23,10 @@ std::atomic<long> g_allocations{0};
 #define FLIGHTSIM_COUNTING_NEW 0
 #else
 #define FLIGHTSIM_COUNTING_NEW 1
+// A replaced operator new and delete that pair malloc with free are matched by definition; GCC 12
+// at -O1 inlines the replacement into callers and then warns that free() receives "new"'s pointer
+// (-Wmismatched-new-delete, a false positive for replacement functions).
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t n) {
   if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
