@@ -1,4 +1,7 @@
 #version 120
+// STARS is defined by the scene when the night factor is above 0.3 (llvmpipe would run the
+// stars' work, masked, on every sky pixel by day too).
+#pragma import_defines(STARS)
 varying vec3 v_dir;
 
 float starHash(vec3 p) { return fract(sin(dot(p, vec3(12.9898, 78.233, 37.719))) * 43758.5453); }
@@ -7,11 +10,13 @@ void main() {
     vec3 d = normalize(v_dir);
     vec3 c = skyColour(d, u_sunWorld, vec3(0.0, 0.0, 1.0), true);
     // Stars at night: sparse cells on the sphere of directions, fading towards the horizon.
-    if (u_night > 0.3 && d.z > 0.0) {
+#ifdef STARS
+    if (d.z > 0.0) {
         vec3 cell = floor(d * 420.0);
         float h = starHash(cell);
         float star = step(0.9965, h) * (h - 0.9965) / 0.0035;
         c += vec3(star * smoothstep(0.3, 1.0, u_night) * smoothstep(0.0, 0.25, d.z) * 0.9);
     }
+#endif
     gl_FragColor = vec4(toDisplay(c), 1.0);
 }

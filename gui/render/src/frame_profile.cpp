@@ -1,8 +1,8 @@
 // Instructions per frame, for callgrind (the machine is shared, so wall and CPU times are noisy):
-// the C172 on the threshold of runway 09 at 1280x720, the view given, FRAMES frames after one
-// warm-up frame (shader compile and JIT). Run with LP_NUM_THREADS=0 so that llvmpipe rasterizes
+// the C172 on the threshold of runway 09 at 1280x720, the view given, FRAMES frames after a
+// warm-up of the same frames (shader compile and JIT). Run with LP_NUM_THREADS=0 so that llvmpipe rasterizes
 // on this thread, where callgrind's client requests count it:
-//   LP_NUM_THREADS=0 valgrind --tool=callgrind --collect-atstart=no frame_profile cockpit 3
+//   LP_NUM_THREADS=0 valgrind --tool=callgrind --instr-atstart=no frame_profile cockpit 3
 // and divide the dump's Ir by FRAMES. Without valgrind it prints the process CPU per frame.
 #include <cmath>
 #include <cstdio>
@@ -50,15 +50,22 @@ int main(int argc, char** argv) {
   scene::FrameRequest r;
   r.view = view_named(view);
   if (argc > 3) r.local_time_h = std::atof(argv[3]);
+  // The camera moves a little every frame (as bench_render's). The warm-up draws the same frames
+  // first: a shader variant first seen in one of them is compiled (hundreds of millions of
+  // instructions once) before the count starts.
+  auto draw_frames = [&] {
+    for (int k = 0; k < frames; ++k) {
+      r.view_parameters.cockpit_yaw_deg = (k % 10) * 0.5;
+      r.view_parameters.chase_distance_m = 16.0 + (k % 10) * 0.1;
+      renderer.draw(scene, s, r);
+    }
+  };
   renderer.draw(scene, s, r);
+  draw_frames();
   const double cpu0 = process_cpu_s();
   CALLGRIND_ZERO_STATS;
   CALLGRIND_START_INSTRUMENTATION;
-  for (int k = 0; k < frames; ++k) {
-    r.view_parameters.cockpit_yaw_deg = (k % 10) * 0.5;
-    r.view_parameters.chase_distance_m = 16.0 + (k % 10) * 0.1;
-    renderer.draw(scene, s, r);
-  }
+  draw_frames();
   CALLGRIND_STOP_INSTRUMENTATION;
   CALLGRIND_DUMP_STATS_AT("frames");
   std::printf("%s: %d frames, %.1f ms process CPU per frame\n", view.c_str(), frames,

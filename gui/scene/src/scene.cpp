@@ -141,6 +141,11 @@ void Scene::set_light(const osg::Vec3d& sun_enu, const osg::Matrixd& view, doubl
   horizon_away_->set(L.horizon_away);
   ground_haze_->set(L.ground_haze);
   night_->set(L.night);
+  osg::StateSet* sky = sky_.node()->getOrCreateStateSet();
+  if (L.night > 0.3f)  // the stars (shaders/sky.frag)
+    sky->setDefine("STARS");
+  else
+    sky->removeDefine("STARS");
   runway_lights_->setValue(0, L.night > 0.0f);  // on from about 1 deg of sun elevation down
   // Koschmieder: the visibility is where the contrast has fallen to 2 %, exp(-3.912).
   fog_density_->set(static_cast<float>(3.912 / visibility_m));
