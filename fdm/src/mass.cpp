@@ -73,6 +73,26 @@ MassProperties MassProperties::from_sums(double mass_kg, const Eigen::Vector3d& 
   return from_sums_unchecked(mass_kg, first_moment_kgm, inertia_kgm2);
 }
 
+Eigen::Matrix3d inverse_from_cholesky_factor(const Eigen::Matrix3d& L) {
+  // A = L L^T: solve L Y = 1 down the columns, then L^T A^-1 = Y up them. The operations and their
+  // order are those of Eigen's LLT::solve (each pivot's reciprocal, then the eliminations), so
+  // the result is its bit for bit (tested), without its general blocked solver's set-up, which
+  // costs ten times the arithmetic at 3x3.
+  Eigen::Matrix3d X = Eigen::Matrix3d::Identity();
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < 3; ++i) {  // forward: L Y = 1
+      X(i, j) *= 1.0 / L(i, i);
+      for (int r = i + 1; r < 3; ++r) X(r, j) -= X(i, j) * L(r, i);
+    }
+    for (int i = 2; i >= 0; --i) {  // back: L^T X = Y
+      double b = 0.0;
+      for (int k = i + 1; k < 3; ++k) b += L(k, i) * X(k, j);
+      X(i, j) = (X(i, j) - b) * (1.0 / L(i, i));
+    }
+  }
+  return X;
+}
+
 MassProperties MassProperties::from_sums_unchecked(double mass_kg, const Eigen::Vector3d& first_moment_kgm,
                                                    const Eigen::Matrix3d& inertia_kgm2) {
   MassProperties p;
@@ -89,7 +109,7 @@ MassProperties MassProperties::from_sums_unchecked(double mass_kg, const Eigen::
   const Eigen::LLT<Eigen::Matrix3d> llt(inertia_cm);
   if (!(mass_kg > 0.0) || llt.info() != Eigen::Success)
     throw std::invalid_argument("the inertia tensor about the body origin is not positive definite");
-  const Eigen::Matrix3d J = llt.solve(Eigen::Matrix3d::Identity());
+  const Eigen::Matrix3d J = inverse_from_cholesky_factor(llt.matrixL());
   const Eigen::Matrix3d sj_m = s_cross * J / mass_kg;  // [S]x J / m
   auto& inv = p.generalized_mass_inverse;
   inv.topLeftCorner<3, 3>() = Eigen::Matrix3d::Identity() / mass_kg - sj_m * s_cross / mass_kg;

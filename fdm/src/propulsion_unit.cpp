@@ -74,6 +74,11 @@ void PropulsionUnit::update(const FlightConditions& c, std::span<const double> x
     d[0] = sparks && burns && omega > p_.catch_omega_rad_s ? 1.0 : 0.0;
 }
 
+double PropulsionUnit::fuel_flow_kg_s(const FlightConditions& c, std::span<const double> x,
+                                      std::span<const double> d) const {
+  return engine_.evaluate(engine_inputs(c.controls, d[0] > 0.5), x[0], c.air).fuel_flow_kg_s;  // as evaluate()'s
+}
+
 void PropulsionUnit::read(const FlightConditions& c, std::span<const double> x, std::span<const double> d,
                           ComponentReadings& readings) const {
   const bool running = d[0] > 0.5;

@@ -28,6 +28,23 @@ double RotorDrive::throttle(const Controls& c, const RotorDriveState& s, bool& g
   return std::min(grip, std::clamp(demand, 0.0, 1.0));
 }
 
+PistonEngineInputs RotorDrive::engine_inputs(const Controls& c, const RotorDriveState& s, double throttle) {
+  PistonEngineInputs in;
+  in.throttle = throttle;
+  in.mixture = c.mixture;
+  in.magnetos = c.magnetos <= 0 ? Magnetos::Off : c.magnetos == 1 ? Magnetos::Left
+                : c.magnetos == 2 ? Magnetos::Right : Magnetos::Both;
+  in.running = s.running;
+  in.starter = c.starter;
+  return in;
+}
+
+double RotorDrive::fuel_flow_kg_s(const Controls& c, const AtmosphereState& air, const RotorDriveState& s) const {
+  bool governing = false;
+  const double butterfly = throttle(c, s, governing);  // as evaluate()'s: it does not depend on the load
+  return engine_.evaluate(engine_inputs(c, s, butterfly), engine_omega_rad_s(s), air).fuel_flow_kg_s;
+}
+
 RotorDriveOutput RotorDrive::evaluate(const Controls& c, const AtmosphereState& air, const RotorDriveState& s,
                                       double load) const {
   RotorDriveOutput o;
@@ -38,15 +55,8 @@ RotorDriveOutput RotorDrive::evaluate(const Controls& c, const AtmosphereState& 
                              : -s.governor_percent / p_.governor_washout_s;
 
   const double N = p_.gear_ratio;
-  o.engine_omega_rad_s = N * s.rotor_omega_rad_s - s.slip_rad_s;
-  PistonEngineInputs in;
-  in.throttle = o.throttle;
-  in.mixture = c.mixture;
-  in.magnetos = c.magnetos <= 0 ? Magnetos::Off : c.magnetos == 1 ? Magnetos::Left
-                : c.magnetos == 2 ? Magnetos::Right : Magnetos::Both;
-  in.running = s.running;
-  in.starter = c.starter;
-  o.engine = engine_.evaluate(in, o.engine_omega_rad_s, air);
+  o.engine_omega_rad_s = engine_omega_rad_s(s);
+  o.engine = engine_.evaluate(engine_inputs(c, s, o.throttle), o.engine_omega_rad_s, air);
   const double q_engine = o.engine.shaft_torque_Nm;
 
   if (s.slip_rad_s <= kEngagedSlip) {  // one shaft, if the clutch would carry a positive torque

@@ -61,6 +61,11 @@ void RotorSystem::update(const FlightConditions& c, std::span<const double> x, s
   d[0] = drive_.running_after(c.controls, c.air, drive_state(x, d)) ? 1.0 : 0.0;
 }
 
+double RotorSystem::fuel_flow_kg_s(const FlightConditions& c, std::span<const double> x,
+                                   std::span<const double> d) const {
+  return drive_.fuel_flow_kg_s(c.controls, c.air, drive_state(x, d));
+}
+
 void RotorSystem::read(const FlightConditions& c, std::span<const double> x, std::span<const double> d,
                        ComponentReadings& r) const {
   const Output o = evaluate(c, x, d);

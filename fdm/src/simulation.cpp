@@ -91,7 +91,13 @@ RigidBodyDerivative vehicle_derivative(const Vehicle& vehicle, const MassPropert
                                        std::span<const double> discrete) {
   // The components read the surfaces where the flight controls have put them (the pilot's
   // inputs through the gearing, or the actuators' positions among the discrete states).
-  const FlightConditions c = flight_conditions(s, env, vehicle.surface_positions(controls, discrete));
+  return vehicle_derivative_at_surfaces(vehicle, mass, env, s, vehicle.surface_positions(controls, discrete), discrete);
+}
+
+RigidBodyDerivative vehicle_derivative_at_surfaces(const Vehicle& vehicle, const MassProperties& mass,
+                                                   const Environment& env, const RigidBodyState& s,
+                                                   const Controls& surfaces, std::span<const double> discrete) {
+  const FlightConditions c = flight_conditions(s, env, surfaces);
   if (vehicle.continuous_state_count() == 0 && vehicle.discrete_state_count() == 0)  // no component state
     return rigid_body_derivative(s, c.T_ecef_from_body, mass, vehicle.forces(c), env.earth);
   ComponentStates components_dot;
@@ -126,7 +132,7 @@ Controls Simulation::fed(const Controls& c) const {
 
 void Simulation::burn_fuel(const FlightConditions& c, double dt_s) {
   if (fuel_kg_.empty() || fuel_frozen_) return;
-  double burn_kg = vehicle_->read(c, state_.components, discrete_).fuel_flow_kg_s * dt_s;
+  double burn_kg = vehicle_->fuel_flow_kg_s(c, state_.components, discrete_) * dt_s;
   if (!(burn_kg > 0.0)) return;
   // Equal shares from the tanks that still hold fuel (the selector on BOTH); what an emptied
   // tank cannot give comes from the others on the next pass.
@@ -149,17 +155,23 @@ void Simulation::step(const Controls& pilot) {
   const double h = step_s_;
   controls_ = pilot;
   vehicle_->actuate(pilot, discrete_, h);  // the actuators move once per step, before RK4
-  const Controls controls = fed(pilot);
-  const RigidBodyDerivative k1 = derivative(state_, controls);                      // (2.33)
-  const RigidBodyDerivative k2 = derivative(advance(state_, k1, 0.5 * h), controls);  // (2.34)
-  const RigidBodyDerivative k3 = derivative(advance(state_, k2, 0.5 * h), controls);  // (2.35)
-  const RigidBodyDerivative k4 = derivative(advance(state_, k3, h), controls);        // (2.36)
-  state_ = advance(state_, rk4_slope(k1, k2, k3, k4), h);                 // (2.32)
+  // The surfaces hold still during the step (the actuators moved above): their positions are a
+  // per-step quantity, computed once here rather than in each of the four derivatives.
+  const Controls surfaces = vehicle_->surface_positions(fed(pilot), discrete_);
+  auto f = [&](const RigidBodyState& s) {
+    return vehicle_derivative_at_surfaces(*vehicle_, mass_, env_, s, surfaces, discrete_);
+  };
+  const RigidBodyDerivative k1 = f(state_);                      // (2.33)
+  const RigidBodyDerivative k2 = f(advance(state_, k1, 0.5 * h));  // (2.34)
+  const RigidBodyDerivative k3 = f(advance(state_, k2, 0.5 * h));  // (2.35)
+  const RigidBodyDerivative k4 = f(advance(state_, k3, h));        // (2.36)
+  state_ = advance(state_, rk4_slope(k1, k2, k3, k4), h);       // (2.32)
   state_.att_ecef.normalize();  // keep the quaternion a rotation; the error is O(h^5) per step
   ++step_count_;
   // Stateful subsystems advance once per step, outside the derivative (and never inside RK4).
   if (discrete_.empty() && fuel_kg_.empty()) return;
-  const FlightConditions after = conditions(controls);  // once, for both (the surfaces as the derivative saw them)
+  // Once, for both, with the surfaces as the derivatives saw them.
+  const FlightConditions after = flight_conditions(state_, env_, surfaces);
   if (!discrete_.empty()) vehicle_->update(after, state_.components, discrete_, h);
   burn_fuel(after, h);
 }

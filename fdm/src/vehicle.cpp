@@ -140,6 +140,17 @@ ComponentReadings Vehicle::read(const FlightConditions& c, const ComponentStates
   return readings;
 }
 
+double Vehicle::fuel_flow_kg_s(const FlightConditions& c, const ComponentStates& x, std::span<const double> d) const {
+  const std::span<const double> xs(x.data(), static_cast<std::size_t>(x.size()));
+  double total = 0.0;  // summed in the components' order, as read() does
+  for (std::size_t i = 0; i < force_models_.size(); ++i) {
+    const Slice& s = slices_[i];
+    total += force_models_[i]->fuel_flow_kg_s(c, xs.subspan(s.continuous_offset, s.continuous_count),
+                                              d.subspan(s.discrete_offset, s.discrete_count));
+  }
+  return total;
+}
+
 void Vehicle::initialize(ComponentStates& x, std::vector<double>& d, bool in_flight) const {
   x = ComponentStates::Zero(static_cast<Eigen::Index>(continuous_count_));
   d.assign(discrete_count_, 0.0);

@@ -83,6 +83,12 @@ class ForceModel {
   virtual void add_deflections(const Controls& /*positions*/, SurfaceDeflections& /*d*/) const {}
   /// For a piston engine: the mixture lever setting of its best power at this air density.
   virtual std::optional<double> best_power_mixture(double /*density_kg_m3*/) const { return std::nullopt; }
+  /// The fuel the component burns at this state [kg/s] (an engine's): what read() adds to
+  /// ComponentReadings::fuel_flow_kg_s, without the rest of the readings. 0 by default.
+  virtual double fuel_flow_kg_s(const FlightConditions& /*c*/, std::span<const double> /*continuous*/,
+                                std::span<const double> /*discrete*/) const {
+    return 0.0;
+  }
   /// Adds what the component shows on the panel at this state (engine speed, power, ...).
   virtual void read(const FlightConditions& /*c*/, std::span<const double> /*continuous*/,
                     std::span<const double> /*discrete*/, ComponentReadings& /*readings*/) const {}

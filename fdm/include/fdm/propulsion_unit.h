@@ -49,6 +49,8 @@ class PropulsionUnit final : public ForceModel {
 
   void read(const FlightConditions& c, std::span<const double> continuous, std::span<const double> discrete,
             ComponentReadings& readings) const override;
+  double fuel_flow_kg_s(const FlightConditions& c, std::span<const double> continuous,
+                        std::span<const double> discrete) const override;
   std::optional<double> best_power_mixture(double density_kg_m3) const override {
     return engine_.best_power_mixture_of(density_kg_m3);
   }

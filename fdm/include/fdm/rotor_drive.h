@@ -73,12 +73,17 @@ class RotorDrive {
   /// The drive at its state, with the rotors' load torque at the main rotor shaft.
   RotorDriveOutput evaluate(const Controls& c, const AtmosphereState& air, const RotorDriveState& s,
                             double load_torque_Nm) const;
+  /// The engine's fuel flow at this state [kg/s]: evaluate()'s engine.fuel_flow_kg_s, which the
+  /// load does not change.
+  double fuel_flow_kg_s(const Controls& c, const AtmosphereState& air, const RotorDriveState& s) const;
   /// Whether the engine runs after this step (the start and stop logic).
   bool running_after(const Controls& c, const AtmosphereState& air, const RotorDriveState& s) const;
   double governed_omega_rad_s() const { return p_.governed_fraction * p_.nominal_rotor_omega_rad_s; }
 
  private:
   double throttle(const Controls& c, const RotorDriveState& s, bool& governing) const;
+  double engine_omega_rad_s(const RotorDriveState& s) const { return p_.gear_ratio * s.rotor_omega_rad_s - s.slip_rad_s; }
+  static PistonEngineInputs engine_inputs(const Controls& c, const RotorDriveState& s, double throttle);
   PistonEngine engine_;
   RotorDriveParameters p_;
 };

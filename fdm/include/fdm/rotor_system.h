@@ -31,6 +31,8 @@ class RotorSystem final : public ForceModel {
               double dt_s) const override;
   void read(const FlightConditions& c, std::span<const double> continuous, std::span<const double> discrete,
             ComponentReadings& readings) const override;
+  double fuel_flow_kg_s(const FlightConditions& c, std::span<const double> continuous,
+                        std::span<const double> discrete) const override;
 
   struct Output {
     MainRotorOutput main;

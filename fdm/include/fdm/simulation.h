@@ -41,6 +41,11 @@ RigidBodyDerivative vehicle_derivative(const Vehicle& vehicle, const Environment
 RigidBodyDerivative vehicle_derivative(const Vehicle& vehicle, const MassProperties& mass, const Environment& env,
                                        const RigidBodyState& s, const Controls& controls,
                                        std::span<const double> discrete);
+/// The same with the surfaces' positions already worked out (Vehicle::surface_positions of the
+/// inputs and the discrete states): they hold for a step, so a step computes them once.
+RigidBodyDerivative vehicle_derivative_at_surfaces(const Vehicle& vehicle, const MassProperties& mass,
+                                                   const Environment& env, const RigidBodyState& s,
+                                                   const Controls& surfaces, std::span<const double> discrete);
 
 class Simulation {
  public:

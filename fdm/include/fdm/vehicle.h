@@ -87,6 +87,10 @@ class Vehicle {
   /// What the components show on the panel at this state.
   ComponentReadings read(const FlightConditions& c, const ComponentStates& continuous,
                          std::span<const double> discrete) const;
+  /// The components' fuel flow at this state [kg/s]: read(...).fuel_flow_kg_s, alone (the fuel
+  /// burn asks for it once per step).
+  double fuel_flow_kg_s(const FlightConditions& c, const ComponentStates& continuous,
+                        std::span<const double> discrete) const;
   /// Sizes of all the components' states (the actuators' last among the discrete ones), and
   /// their initial values.
   std::size_t continuous_state_count() const { return continuous_count_; }
