@@ -19,11 +19,22 @@ vec3 skyColour(vec3 dir, vec3 sun, vec3 up, bool withSun) {
     float mu = dot(dir, sun);
     float towards = 0.5 + 0.5 * mu;
     vec3 horizon = mix(u_horizonAway, u_horizonSun, towards * towards);
-    float t = pow(1.0 - clamp(e, 0.0, 1.0), 3.0);
-    vec3 c = mix(u_zenith, horizon, t);
+    // Integer powers as products: llvmpipe turns each pow() into a log2 and an exp2 of many
+    // instructions, and the sky runs this on every pixel it covers.
+    float s = 1.0 - clamp(e, 0.0, 1.0);
+    vec3 c = mix(u_zenith, horizon, s * s * s);
     float m = max(mu, 0.0);
-    c += u_sunColour * (0.10 * pow(m, 6.0) + 0.25 * pow(m, 48.0));
-    if (withSun) c += u_sunColour * (smoothstep(0.99985, 0.99995, mu) * 12.0 + 0.6 * pow(m, 900.0));
+    float m2 = m * m;
+    float m6 = m2 * m2 * m2;
+    float m12 = m6 * m6;
+    float m48 = m12 * m12 * m12 * m12;
+    c += u_sunColour * (0.10 * m6 + 0.25 * m48);
+    if (withSun) {
+        float m900 = m48 * m48;                    // m^96
+        m900 = m900 * m900 * m900;                 // m^288
+        m900 = m900 * m900 * m900 * m12 * m12 * m12;  // m^864 * m^36 = m^900
+        c += u_sunColour * (smoothstep(0.99985, 0.99995, mu) * 12.0 + 0.6 * m900);
+    }
     return mix(c, u_groundHaze, smoothstep(0.0, -0.06, e));
 }
 
