@@ -2,6 +2,8 @@
 // recentring of ailerons and rudder, levers that stay, brakes, flaps notches and the events.
 // Values are sums of n equal steps of rate * dt: exact up to n rounding errors of 1e-16, so
 // 1e-12 is a safe tolerance.
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "flightsim/input/control_mixer.h"
@@ -232,6 +234,20 @@ TEST(Keyboard, StartValuesLeaveTheAxesADeviceDrives) {
   m.step(kDt);
   EXPECT_EQ(m.controls().pitch, 0.0);  // the stick is centred, and the stick drives pitch
   EXPECT_EQ(m.controls().pitch_trim, 0.15);  // buttons and keys only
+}
+
+TEST(Keyboard, AStartValueThatIsNotANumberLeavesItsControlWhereItIs) {
+  ControlMixer m;
+  m.set_values(trimmed_start());
+  fdm::Controls broken = trimmed_start();
+  broken.throttle = std::numeric_limits<double>::quiet_NaN();
+  broken.pitch_trim = std::numeric_limits<double>::infinity();
+  broken.pitch = -0.2;  // a good value beside the bad ones is taken
+  m.set_values(broken);
+  m.step(kDt);
+  EXPECT_EQ(m.controls().throttle, 0.6);
+  EXPECT_EQ(m.controls().pitch_trim, 0.15);
+  EXPECT_EQ(m.controls().pitch, -0.2);
 }
 
 TEST(Keyboard, TheMixerSaysWhatTheLeverKeysMove) {

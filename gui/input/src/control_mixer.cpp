@@ -81,9 +81,18 @@ void ControlMixer::forget(const std::string& guid) {
 }
 
 void ControlMixer::set_values(const fdm::Controls& c) {
+  fdm::Controls now = digital_.values();  // a copy: field() gives write access
   fdm::Controls v = c;
-  v.roll = digital_.values().roll;
-  v.yaw = digital_.values().yaw;
+  v.roll = now.roll;
+  v.yaw = now.yaw;
+  // A start value that is not a number (a failed trim's) would fly on as one and fault the FDM:
+  // such a control stays where it is.
+  for (int i = 0; i < kAxisActionCount; ++i) {
+    const auto a = static_cast<AxisAction>(i);
+    if (!std::isfinite(field(v, a))) field(v, a) = field(now, a);
+  }
+  if (!std::isfinite(v.flaps)) v.flaps = now.flaps;
+  if (!std::isfinite(v.pitch_trim)) v.pitch_trim = now.pitch_trim;
   digital_.set_values(v);
 }
 
