@@ -8,6 +8,11 @@ if(TARGET flightsim_input)  # `flightsim input`: the joystick probe (gui/input)
   target_compile_definitions(flightsim_cli PRIVATE FLIGHTSIM_HAVE_INPUT)
 endif()
 
+if(TARGET flightsim_scene)  # `flightsim run`: elevation images (16-bit PNG) read through OSG
+  target_link_libraries(flightsim_cli PRIVATE flightsim_scene)
+  target_compile_definitions(flightsim_cli PRIVATE FLIGHTSIM_HAVE_SCENE)
+endif()
+
 add_executable(flightsim main.cpp)
 target_link_libraries(flightsim PRIVATE flightsim_cli flightsim_options)
 # The desktop window (gui/window): `flightsim` with a display, `flightsim replay FILE`,

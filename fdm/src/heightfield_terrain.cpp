@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace fdm {
@@ -95,6 +96,13 @@ HeightfieldParameters default_heightfield() {
   return p;
 }
 
+HeightfieldParameters default_heightfield_on(std::shared_ptr<const ElevationGrid> elevation) {
+  HeightfieldParameters p = default_heightfield();
+  p.airfield.reference.height_m = elevation->height_at(Eigen::Vector2d::Zero());
+  p.elevation = std::move(elevation);
+  return p;
+}
+
 HeightfieldTerrain::HeightfieldTerrain(const HeightfieldParameters& p)
     : p_(p), n_(static_cast<int>(std::lround(2.0 * p.half_extent_m / p.cell_m)) + 1) {
   // WGS-84 meridian (M) and prime-vertical (N) radii at the reference latitude.
@@ -103,7 +111,8 @@ HeightfieldTerrain::HeightfieldTerrain(const HeightfieldParameters& p)
   const double w = std::sqrt(1.0 - e2 * s * s);
   m_per_rad_lat_ = a * (1.0 - e2) / (w * w * w);
   m_per_rad_lon_ = a / w * std::cos(p.airfield.reference.latitude_rad);
-  water_level_m_ = p.airfield.reference.height_m - 4.0;
+  // The generated lake's surface; a user's model has no water (its lakes are not marked in it).
+  water_level_m_ = p.elevation ? -std::numeric_limits<double>::infinity() : p.airfield.reference.height_m - 4.0;
   generate();
   highest_m_ = *std::max_element(h_.begin(), h_.end());
 }
@@ -172,6 +181,7 @@ TerrainSample HeightfieldTerrain::at(const Geodetic& where) const {
 }
 
 double HeightfieldTerrain::natural_height(const Eigen::Vector2d& en) const {
+  if (p_.elevation) return p_.elevation->height_at(en);
   const double elev = p_.airfield.reference.height_m;
   const double d = en.norm();
   // Gentle rolling country near the field, hills beyond, a ridge of higher ground to the north.

@@ -1,5 +1,7 @@
 #include "fdm/scenario.h"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 
 #include "fdm/file_error.h"
@@ -22,11 +24,69 @@ std::optional<std::uint64_t> whole_ratio(double num, double den) {
   return static_cast<std::uint64_t>(n);
 }
 
-// <terrain model="flat" elevation="..."/> or <terrain model="default_airfield"/>.
-void read_terrain(const XmlDocument& doc, const XmlElement& t, Scenario& s) {
+// An attribute holding a number and its unit, e.g. size="32 km" (the unit is required).
+double attribute_quantity(const XmlDocument& doc, const XmlElement& e, const char* name, Quantity q) {
+  const std::string text = doc.attribute(e, name);
+  const std::string expected = std::string(name) + "=\"NUMBER UNIT\" (a " + quantity_name(q) + " with its unit)";
+  const std::string found = std::string(name) + "=\"" + text + "\"";
+  double v = 0.0;
+  const char* begin = text.data() + std::min(text.find_first_not_of(' '), text.size());
+  const auto [end, ec] = std::from_chars(begin, text.data() + text.size(), v);
+  std::string unit(end, text.data() + text.size());
+  unit.erase(0, std::min(unit.find_first_not_of(' '), unit.size()));
+  unit.erase(unit.find_last_not_of(' ') + 1);
+  const auto conv = ec == std::errc() && std::isfinite(v) && !unit.empty() ? find_unit(q, unit) : std::nullopt;
+  if (!conv) doc.fail(e, expected, found);
+  const double si = conv->to_si(v);
+  if (!std::isfinite(si)) doc.fail(e, expected, found + ", which overflows in SI units");
+  return si;
+}
+
+// The samples of an elevation file: .r16 read here, any other format by the program's decoder.
+ElevationImage read_elevation_image(const XmlDocument& doc, const XmlElement& e, const std::filesystem::path& file,
+                                    const ScenarioOptions& options) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext != ".r16" && !options.decode_elevation_image)
+    doc.fail(e, "an elevation file this program can read (.r16; a .png needs a program built with image support)",
+             file.string() + ": this program was built without image support");
+  try {
+    return ext == ".r16" ? read_r16(file) : options.decode_elevation_image(file);
+  } catch (const std::runtime_error& err) {
+    doc.fail(e, "a readable elevation file", err.what());
+  }
+}
+
+// <elevation file=".." size="32 km" min="300 m" max="1800 m"/>: a square 16-bit grid over a
+// square centred on the airfield, sample v at min + v / 65535 (max - min).
+std::shared_ptr<const ElevationGrid> read_elevation(const XmlDocument& doc, const XmlElement& e,
+                                                    const ScenarioOptions& options) {
+  const std::filesystem::path given = doc.attribute(e, "file");
+  const std::filesystem::path file = given.is_absolute() ? given : doc.path().parent_path() / given;
+  const double size = attribute_quantity(doc, e, "size", Quantity::Length);
+  const double lo = attribute_quantity(doc, e, "min", Quantity::Length);
+  const double hi = attribute_quantity(doc, e, "max", Quantity::Length);
+  if (!(size >= 1000.0 && size <= 1.0e6)) doc.fail(e, "a size from 1 km to 1000 km", format_number(size) + " m");
+  if (!(std::abs(lo) <= 1.0e4 && std::abs(hi) <= 1.0e4))
+    doc.fail(e, "min and max within +-10 km", format_number(lo) + " m and " + format_number(hi) + " m");
+  if (lo > hi) doc.fail(e, "min at or below max", "min " + format_number(lo) + " m > max " + format_number(hi) + " m");
+  const ElevationImage img = read_elevation_image(doc, e, file, options);
+  if (img.width != img.height || img.width < 2 || img.width > kMaxElevationSide ||
+      img.samples.size() != static_cast<std::size_t>(img.width) * img.height)
+    doc.fail(e, "a square elevation image of 2 x 2 to " + std::to_string(kMaxElevationSide) + " a side",
+             file.string() + ": " + std::to_string(img.width) + " x " + std::to_string(img.height));
+  return std::make_shared<const ElevationGrid>(ElevationGrid::from_image(img, size, lo, hi));
+}
+
+// <terrain model="flat" elevation="..."/> or <terrain model="default_airfield"> with an optional
+// <elevation>.
+void read_terrain(const XmlDocument& doc, const XmlElement& t, Scenario& s, const ScenarioOptions& options) {
   const std::string model = doc.attribute(t, "model");
   if (model == "default_airfield") {
-    s.heightfield = std::make_shared<const HeightfieldTerrain>(default_heightfield());
+    doc.allow_only(t, {"elevation"});
+    const XmlElement* e = doc.optional_child(t, "elevation");
+    s.heightfield = std::make_shared<const HeightfieldTerrain>(
+        e ? default_heightfield_on(read_elevation(doc, *e, options)) : default_heightfield());
     s.terrain = s.heightfield;
   } else if (model == "flat") {
     doc.allow_only(t, {"elevation"});
@@ -38,9 +98,9 @@ void read_terrain(const XmlDocument& doc, const XmlElement& t, Scenario& s) {
   }
 }
 
-void read_environment(const XmlDocument& doc, const XmlElement& e, Scenario& s) {
+void read_environment(const XmlDocument& doc, const XmlElement& e, Scenario& s, const ScenarioOptions& options) {
   doc.allow_only(e, {"isa_offset", "wind", "terrain"});
-  if (const XmlElement* t = doc.optional_child(e, "terrain")) read_terrain(doc, *t, s);
+  if (const XmlElement* t = doc.optional_child(e, "terrain")) read_terrain(doc, *t, s, options);
   s.isa_offset_K = doc.optional_child_number(e, "isa_offset", Quantity::TemperatureDifference).value_or(0.0);
   if (std::abs(s.isa_offset_K) > 100.0)
     doc.fail(doc.child(e, "isa_offset"), "an ISA offset within +-100 K", format_number(s.isa_offset_K) + " K");
@@ -208,7 +268,7 @@ std::shared_ptr<const Vehicle> loaded_vehicle(const XmlDocument& doc, const XmlE
   }
 }
 
-Scenario read_scenario(const XmlDocument& doc) {
+Scenario read_scenario(const XmlDocument& doc, const ScenarioOptions& options) {
   const XmlElement& root = doc.root("scenario");
   doc.allow_only(root, {"description", "vehicle", "earth", "environment", "initial_state", "trimmed_start",
                         "ground_start", "events", "loading", "run"});
@@ -225,7 +285,7 @@ Scenario read_scenario(const XmlDocument& doc) {
              "model=\"" + model + "\"");
   s.earth = *kind;
 
-  if (const XmlElement* env = doc.optional_child(root, "environment")) read_environment(doc, *env, s);
+  if (const XmlElement* env = doc.optional_child(root, "environment")) read_environment(doc, *env, s, options);
   const XmlElement* given = doc.optional_child(root, "initial_state");
   const XmlElement* trimmed = doc.optional_child(root, "trimmed_start");
   const XmlElement* ground = doc.optional_child(root, "ground_start");
@@ -276,10 +336,12 @@ std::shared_ptr<const Vehicle> load_scenario_vehicle(const Scenario& s) {
   }
 }
 
-Scenario load_scenario(const std::filesystem::path& file) { return read_scenario(XmlDocument(file)); }
+Scenario load_scenario(const std::filesystem::path& file, const ScenarioOptions& options) {
+  return read_scenario(XmlDocument(file), options);
+}
 
-Scenario parse_scenario(std::string_view xml, const std::filesystem::path& name) {
-  return read_scenario(XmlDocument(xml, name));
+Scenario parse_scenario(std::string_view xml, const std::filesystem::path& name, const ScenarioOptions& options) {
+  return read_scenario(XmlDocument(xml, name), options);
 }
 
 Simulation run_scenario(const Scenario& s, std::shared_ptr<const Vehicle> vehicle, const SampleSink& out) {

@@ -10,10 +10,12 @@
 // latitude, longitude and height: the flat 3-D triangles and this interpolation differ by the
 // sag of the ellipsoid over one cell, c^2 / (8 R) = 0.2 mm for c = 100 m.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "fdm/elevation_grid.h"
 #include "fdm/terrain.h"
 
 namespace fdm {
@@ -45,6 +47,9 @@ struct HeightfieldParameters {
   double cell_m = 100.0;
   double hill_scale_m = 1.0;        // 0: the whole region flat at field elevation (tests)
   std::uint32_t seed = 1;
+  /// A user's elevation model: when set, the natural ground is its heights (no generated hills,
+  /// no lake, no water at all); the airfield is still levelled and the covers still generated.
+  std::shared_ptr<const ElevationGrid> elevation;
 };
 
 /// The default airfield: a fictional field ("Flightsim Field") at 47.0 N 8.0 E, 420 m, runway
@@ -52,6 +57,10 @@ struct HeightfieldParameters {
 /// on the north side, two connectors and an apron. Hills rise with distance; a lake lies to the
 /// south-east.
 HeightfieldParameters default_heightfield();
+
+/// The default airfield on a user's elevation model: its field elevation is the model's height
+/// at the reference point, so the levelled airfield sits in the ground rather than on a plinth.
+HeightfieldParameters default_heightfield_on(std::shared_ptr<const ElevationGrid> elevation);
 
 class HeightfieldTerrain final : public Terrain {
  public:
@@ -77,6 +86,7 @@ class HeightfieldTerrain final : public Terrain {
   Eigen::Vector2d node_en(int i, int j) const;
   double node_height(int i, int j) const { return h_[index(i, j)]; }
   LandCover node_cover(int i, int j) const { return cover_[index(i, j)]; }
+  /// Water covers the nodes at or below this height; -infinity on a user's elevation model.
   double water_level_m() const { return water_level_m_; }
   const HeightfieldParameters& parameters() const { return p_; }
 

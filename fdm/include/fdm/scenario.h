@@ -23,8 +23,8 @@ struct Scenario {
   EarthKind earth = EarthKind::Wgs84Rotating;
   double isa_offset_K = 0.0;
   std::vector<WindProfile::Layer> wind_layers;
-  /// The ground: flat at a height (default 0), or the default airfield's heightfield, which the
-  /// renderer draws (fdm/heightfield_terrain.h).
+  /// The ground: flat at a height (default 0), or the default airfield's heightfield (generated, or
+  /// on the user's elevation file), which the renderer draws (fdm/heightfield_terrain.h).
   std::shared_ptr<const Terrain> terrain = std::make_shared<const FlatTerrain>();
   std::shared_ptr<const HeightfieldTerrain> heightfield;  // the same object when it is one
   InitialConditions initial;   // given, or solved from a <trimmed_start> when the file is read
@@ -41,10 +41,17 @@ struct Scenario {
   Environment environment() const;
 };
 
-Scenario load_scenario(const std::filesystem::path& file);
+/// What a program that reads scenarios can add to the FDM's own readers.
+struct ScenarioOptions {
+  /// Decodes the elevation files (<terrain><elevation file=..>) the FDM cannot read itself, such as
+  /// 16-bit PNG; empty: only `.r16` files are read.
+  ElevationDecoder decode_elevation_image;
+};
+
+Scenario load_scenario(const std::filesystem::path& file, const ScenarioOptions& options = {});
 /// The scenario's vehicle, loaded as the scenario says (<loading>).
 std::shared_ptr<const Vehicle> load_scenario_vehicle(const Scenario& s);
-Scenario parse_scenario(std::string_view xml, const std::filesystem::path& name);
+Scenario parse_scenario(std::string_view xml, const std::filesystem::path& name, const ScenarioOptions& options = {});
 
 /// Runs a scenario as fast as possible on the calling thread, calling `out` at t = 0 and then
 /// every output interval. Returns the final simulation state.

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <optional>
 
 #include <osgDB/WriteFile>
 
@@ -13,6 +14,7 @@
 #include "render/render_options.h"
 #include "render/replay_state.h"
 #include "render/scenario_state.h"
+#include "scene/elevation_image.h"
 #include "scene/scene.h"
 
 int main(int argc, char** argv) {
@@ -27,13 +29,18 @@ int main(int argc, char** argv) {
   try {
     scene::SceneOptions options;
     options.shader_dir = paths::find_resources().shader_dir();  // installed or in the build tree
+    // The scenario's terrain when it is a heightfield (its user elevation file read by OSG).
+    const fdm::ScenarioOptions with_images = scene::scenario_options_with_images();
+    std::optional<fdm::Scenario> scenario;
+    if (o.replay.empty()) scenario = fdm::load_scenario(o.scenario, with_images);
+    if (scenario && scenario->heightfield) options.terrain = scenario->heightfield->parameters();
     scene::Scene world(options);
     // The scenario's aircraft, or the recording's (the folder of its vehicle file; the default
     // aircraft when that cannot be found).
     fdm::rt::Snapshot s;
-    if (o.replay.empty()) {
-      world.set_aircraft(fdm::load_scenario(o.scenario).vehicle_file.parent_path());
-      s = render::run_scenario_to(o.scenario, o.at_time_s, world.shared_terrain());
+    if (scenario) {
+      world.set_aircraft(scenario->vehicle_file.parent_path());
+      s = render::run_scenario_to(o.scenario, o.at_time_s, world.shared_terrain(), with_images);
     } else {
       const render::ReplayFrame f = render::replay_frame_at(o.replay, o.at_time_s, std::cerr);
       if (f.aircraft_dir) world.set_aircraft(*f.aircraft_dir);

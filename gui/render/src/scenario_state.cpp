@@ -47,8 +47,8 @@ fdm::rt::Snapshot placed_snapshot(const fdm::HeightfieldTerrain& t, const Eigen:
 }
 
 fdm::rt::Snapshot run_scenario_to(const std::filesystem::path& file, double time_s,
-                                  std::shared_ptr<const fdm::Terrain> terrain) {
-  fdm::Scenario sc = fdm::load_scenario(file);
+                                  std::shared_ptr<const fdm::Terrain> terrain, const fdm::ScenarioOptions& options) {
+  fdm::Scenario sc = fdm::load_scenario(file, options);
   if (!(time_s >= 0.0)) throw std::runtime_error("--at-time must be 0 or more seconds");
   // Flown as `flightsim run` flies it (its loading, trimmed controls and pilot's events), to the
   // time asked for, over the ground the scene draws.

@@ -6,6 +6,7 @@
 
 #include "fdm/heightfield_terrain.h"
 #include "fdm/rt/snapshot.h"
+#include "fdm/scenario.h"
 #include "fdm/simulation.h"
 #include "fdm/terrain.h"
 
@@ -20,6 +21,7 @@ fdm::rt::Snapshot placed_snapshot(const fdm::HeightfieldTerrain& terrain, const 
                                   double heading_deg, double pitch_deg = 0.0, double roll_deg = 0.0);
 
 fdm::rt::Snapshot run_scenario_to(const std::filesystem::path& scenario, double time_s,
-                                  std::shared_ptr<const fdm::Terrain> terrain);
+                                  std::shared_ptr<const fdm::Terrain> terrain,
+                                  const fdm::ScenarioOptions& options = {});
 
 }  // namespace flightsim::render
