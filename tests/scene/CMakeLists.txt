@@ -39,4 +39,11 @@ if(NOT FLIGHTSIM_SANITIZE STREQUAL "thread")
                    ${CMAKE_SOURCE_DIR}/data $<TARGET_FILE:png_stats>)
   set_tests_properties(Render.AReplayIsDrawnAsTheRecordingsAircraft PROPERTIES LABELS "scene" TIMEOUT 300
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_osmesa.supp")
+  # A scenario on a user's elevation file is drawn on that ground (PNG and .r16 alike).
+  add_test(NAME Render.AUserElevationFileIsTheGroundDrawn
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render_elevation_test.sh $<TARGET_FILE:flightsim>
+                   ${CMAKE_SOURCE_DIR}/tests/data/elevation ${CMAKE_SOURCE_DIR}/data/scenarios/c172/runway.xml
+                   $<TARGET_FILE:png_stats>)
+  set_tests_properties(Render.AUserElevationFileIsTheGroundDrawn PROPERTIES LABELS "scene" TIMEOUT 300
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_osmesa.supp")
 endif()

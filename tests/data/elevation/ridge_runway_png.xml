@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- The C172 on runway 09 of the default airfield laid on a user's elevation model (ridge.png,
-     made by make_ridge.py): a valley at ~450 m with a ridge up to ~1700 m 5 km east, ahead. -->
+     made by make_ridge.py): a valley at ~450 m with a ridge up to ~1700 m 6 km east, ahead. -->
 <scenario name="C172 on runway 09 below a ridge (png elevation file)">
   <vehicle file="../../../data/aircraft/c172/aircraft.xml"/>
   <earth model="wgs84_rotating"/>
