@@ -46,7 +46,8 @@ double attribute_quantity(const XmlDocument& doc, const XmlElement& e, const cha
 ElevationImage read_elevation_image(const XmlDocument& doc, const XmlElement& e, const std::filesystem::path& file,
                                     const ScenarioOptions& options) {
   std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext != ".r16" && !options.decode_elevation_image)
     doc.fail(e, "an elevation file this program can read (.r16; a .png needs a program built with image support)",
              file.string() + ": this program was built without image support");

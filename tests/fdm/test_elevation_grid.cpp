@@ -55,7 +55,8 @@ std::string scenario_xml(const std::string& elevation_attributes, const std::str
 
 const std::string kInFlight = R"(<initial_state><latitude unit="deg">47</latitude><longitude unit="deg">8</longitude>
   <altitude unit="m">3000</altitude><velocity_ned unit="m/s">50 0 0</velocity_ned>
-  <attitude><roll>0</roll><pitch>0</pitch><heading>0</heading></attitude><body_rates>0 0 0</body_rates></initial_state>)";
+  <attitude><roll>0</roll><pitch>0</pitch><heading>0</heading></attitude>
+  <body_rates>0 0 0</body_rates></initial_state>)";
 
 fdm::Scenario load(const fs::path& dir, const std::string& attributes, const std::string& start = kInFlight,
                    const fdm::ScenarioOptions& options = {}) {

@@ -3,6 +3,7 @@
 // fdm::HeightfieldTerrain::at() answers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -11,6 +12,7 @@
 #include <osgUtil/IntersectionVisitor>
 #include <osgUtil/LineSegmentIntersector>
 
+#include "fdm/file_error.h"
 #include "fdm/scenario.h"
 #include "render_fixture.h"
 #include "scene/elevation_image.h"
@@ -72,6 +74,23 @@ TEST(RenderTerrain, ASixteenBitPngIsReadAsTheSameSamplesAsItsR16Twin) {
   EXPECT_EQ(png.width, 257);
   EXPECT_EQ(png.height, 257);
   EXPECT_EQ(png.samples, r16.samples);
+}
+
+// An 8-bit grey image has too few levels for terrain (6 m steps over 1500 m): refused, by name.
+TEST(RenderTerrain, AnEightBitElevationImageIsRefusedByName) {
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "flightsim_scene_8bit.png";
+  osg::ref_ptr<osg::Image> img = new osg::Image;
+  img->allocateImage(4, 4, 1, GL_LUMINANCE, GL_UNSIGNED_BYTE);
+  std::fill(img->data(), img->data() + 16, 100);
+  ASSERT_TRUE(osgDB::writeImageFile(*img, file.string()));
+  try {
+    scene::read_elevation_image(file);
+    ADD_FAILURE() << "an 8-bit image was accepted";
+  } catch (const fdm::FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("flightsim_scene_8bit.png"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("expected a 16-bit grey image, found an 8-bit grey image"), std::string::npos)
+        << e.what();
+  }
 }
 
 // A 16-bit PNG written through OSG, named by a scenario and read through the programs' decoder:
