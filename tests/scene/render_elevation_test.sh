@@ -2,7 +2,7 @@
 # `flightsim render` of a scenario on a user's elevation file (tests/data/elevation): the picture
 # shows a scene; the PNG (decoded by OSG) and its .r16 twin (read by the FDM) hold the same samples,
 # so their pictures are the same; and the default terrain's picture from the same runway start is
-# not (the user's ground is drawn, not the generated one).
+# not (the user's ground is drawn, not the generated one); a recording over it replays over it.
 # Usage: render_elevation_test.sh FLIGHTSIM ELEVATION_DIR DEFAULT_RUNWAY.xml PNG_STATS
 set -euo pipefail
 flightsim=$1
@@ -21,3 +21,10 @@ done
 if "$png_stats" --same "$work/png.png" "$work/default.png"; then
   echo "the user's terrain was not drawn: the picture is the default terrain's" >&2; exit 1
 fi
+
+# A recording of a flight over the user's ground replays over that ground: the replay's picture at
+# a time is the live one (re-simulation is exact).
+"$flightsim" run "$dir/ridge_runway_r16.xml" --record "$work/flight.flrec" >/dev/null
+"$flightsim" render --replay "$work/flight.flrec" --time 1 --view chase --size 320x240 -o "$work/replay.png"
+"$flightsim" render "$dir/ridge_runway_r16.xml" --at-time 1 --view chase --size 320x240 -o "$work/live.png"
+"$png_stats" --same "$work/replay.png" "$work/live.png"

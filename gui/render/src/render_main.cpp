@@ -29,11 +29,15 @@ int main(int argc, char** argv) {
   try {
     scene::SceneOptions options;
     options.shader_dir = paths::find_resources().shader_dir();  // installed or in the build tree
-    // The scenario's terrain when it is a heightfield (its user elevation file read by OSG).
+    // The scenario's terrain when it is a heightfield (its user elevation file read by OSG), or
+    // the recording's when it was flown over one.
     const fdm::ScenarioOptions with_images = scene::scenario_options_with_images();
     std::optional<fdm::Scenario> scenario;
+    std::optional<render::ReplayFrame> replayed;
     if (o.replay.empty()) scenario = fdm::load_scenario(o.scenario, with_images);
-    if (scenario && scenario->heightfield) options.terrain = scenario->heightfield->parameters();
+    else replayed = render::replay_frame_at(o.replay, o.at_time_s, std::cerr);
+    const auto heightfield = scenario ? scenario->heightfield : replayed->heightfield;
+    if (heightfield) options.terrain = heightfield->parameters();
     scene::Scene world(options);
     // The scenario's aircraft, or the recording's (the folder of its vehicle file; the default
     // aircraft when that cannot be found).
@@ -42,9 +46,8 @@ int main(int argc, char** argv) {
       world.set_aircraft(scenario->vehicle_file.parent_path());
       s = render::run_scenario_to(o.scenario, o.at_time_s, world.shared_terrain(), with_images);
     } else {
-      const render::ReplayFrame f = render::replay_frame_at(o.replay, o.at_time_s, std::cerr);
-      if (f.aircraft_dir) world.set_aircraft(*f.aircraft_dir);
-      s = f.snapshot;
+      if (replayed->aircraft_dir) world.set_aircraft(*replayed->aircraft_dir);
+      s = replayed->snapshot;
     }
     render::OffscreenRenderer renderer(o.width, o.height);
     scene::FrameRequest r;

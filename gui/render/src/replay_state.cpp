@@ -25,7 +25,9 @@ ReplayFrame replay_frame_at(const std::filesystem::path& recording, double time_
   if (!out.aircraft_dir)
     warnings << recording.string() << ": the aircraft folder of " << rec->header.aircraft << " (vehicle file "
              << rec->header.vehicle_file << ") cannot be found: drawn as the default aircraft\n";
-  const fdm::record::Player player(rec, fdm::record::load_simulation(fdm::record::located(rec->header, recording)));
+  fdm::Simulation sim = fdm::record::load_simulation(fdm::record::located(rec->header, recording));
+  out.heightfield = std::dynamic_pointer_cast<const fdm::HeightfieldTerrain>(sim.environment().terrain);
+  const fdm::record::Player player(rec, std::move(sim));
   out.snapshot = player.snapshot_at(time_s);
   return out;
 }

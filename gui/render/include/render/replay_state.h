@@ -3,9 +3,11 @@
 // replay shows at that moment (fdm::record::Player, attitude by slerp between frames), and the
 // aircraft to draw it as.
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <ostream>
 
+#include "fdm/heightfield_terrain.h"
 #include "fdm/rt/snapshot.h"
 
 namespace flightsim::render {
@@ -15,6 +17,9 @@ struct ReplayFrame {
   /// The recording's aircraft folder (fdm::record::aircraft_folder), for scene::Scene::set_aircraft;
   /// nullopt when it cannot be found (then the default aircraft is drawn).
   std::optional<std::filesystem::path> aircraft_dir;
+  /// The ground the recording was flown over when it is a heightfield (its scenario's, a user's
+  /// elevation file included), for the scene to draw; null over flat ground.
+  std::shared_ptr<const fdm::HeightfieldTerrain> heightfield;
 };
 
 /// Reads the recording streamed (fdm::FileError when it cannot be read or is not a recording),
