@@ -113,8 +113,8 @@ Environment environment_of(const RecordingHeader& h, Scenario sc) {
 }
 }  // namespace
 
-Environment environment_of(const RecordingHeader& h) {
-  return environment_of(h, h.scenario_file.empty() ? Scenario{} : load_scenario(h.scenario_file));
+Environment environment_of(const RecordingHeader& h, const ScenarioOptions& options) {
+  return environment_of(h, h.scenario_file.empty() ? Scenario{} : load_scenario(h.scenario_file, options));
 }
 
 Simulation simulation_of(const RecordingHeader& h, std::shared_ptr<const Vehicle> vehicle) {
@@ -123,9 +123,9 @@ Simulation simulation_of(const RecordingHeader& h, std::shared_ptr<const Vehicle
 
 // With a scenario file (checked by CRC), the vehicle is loaded as the scenario loads it (its
 // <loading>); the initial conditions, trimmed shaft speeds included, are the header's.
-Simulation load_simulation(const RecordingHeader& h) {
+Simulation load_simulation(const RecordingHeader& h, const ScenarioOptions& options) {
   if (h.scenario_file.empty()) return simulation_of(h, load_vehicle(h.vehicle_file));
-  const Scenario sc = load_scenario(h.scenario_file);  // read once: its loading and its terrain
+  const Scenario sc = load_scenario(h.scenario_file, options);  // read once: its loading and its terrain
   return Simulation(load_scenario_vehicle(sc), environment_of(h, sc), rt::from_plain(h.initial), h.step_s);
 }
 

@@ -9,6 +9,7 @@
 #include "fdm/record/session.h"
 #include "fdm/record/sink.h"
 #include "fdm/trim.h"
+#include "scene/elevation_image.h"
 
 namespace flightsim::window {
 namespace {
@@ -62,7 +63,7 @@ fdm::InitialConditions initial_from(const fdm::rt::Snapshot& s) {
 }  // namespace
 
 FlightSession::FlightSession(const std::filesystem::path& scenario_file, SessionOptions options)
-    : scenario_file_(scenario_file), scenario_(fdm::load_scenario(scenario_file)),
+    : scenario_file_(scenario_file), scenario_(fdm::load_scenario(scenario_file, scene::scenario_options_with_images())),
       vehicle_(fdm::load_scenario_vehicle(scenario_)),
       rotorcraft_(fdm::is_rotorcraft(*vehicle_, scenario_.environment())), options_(std::move(options)) {
   auto log = [this](std::string_view line) {

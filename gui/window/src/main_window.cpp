@@ -17,6 +17,7 @@
 #include <QStatusBar>
 #include <QTimer>
 
+#include "fdm/heightfield_terrain.h"
 #include "fdm/record/recording.h"
 #include "fdm/record/session.h"
 #include "flightsim/paths.h"
@@ -25,6 +26,7 @@
 #include "flightsim/window/status_text.h"
 #include "key_map.h"
 #include "panels.h"
+#include "scene/elevation_image.h"
 
 namespace flightsim::window {
 namespace {
@@ -152,6 +154,7 @@ bool MainWindow::fly_scenario(const std::filesystem::path& file, const FlightSet
   session_ = std::move(next);
   setup_ = setup;
   view_->set_time_of_day(setup.day_of_year, setup.local_time_h);
+  if (const auto& ground = session_->scenario().heightfield) view_->set_terrain(ground->parameters());
   show_aircraft(session_->scenario().vehicle_file.parent_path());
   panels_->clear_plots();
   autostart_ = true;  // ends at once when the engine already runs (a moment taken in flight)
@@ -166,9 +169,13 @@ bool MainWindow::fly_scenario(const std::filesystem::path& file, const FlightSet
 }
 
 bool MainWindow::open_replay(const std::filesystem::path& file) {
+  std::shared_ptr<const fdm::HeightfieldTerrain> terrain;  // the ground it was flown over
   try {
     auto rec = std::make_shared<const fdm::record::Recording>(fdm::record::read_recording(file));
-    auto player = std::make_unique<fdm::record::Player>(rec, fdm::record::load_simulation(fdm::record::located(rec->header, file)));
+    fdm::Simulation sim =
+        fdm::record::load_simulation(fdm::record::located(rec->header, file), scene::scenario_options_with_images());
+    terrain = std::dynamic_pointer_cast<const fdm::HeightfieldTerrain>(sim.environment().terrain);
+    auto player = std::make_unique<fdm::record::Player>(rec, std::move(sim));
     session_.reset();
     recording_ = rec;
     player_ = std::move(player);
@@ -194,6 +201,7 @@ bool MainWindow::open_replay(const std::filesystem::path& file) {
   if (!folder)
     statusBar()->showMessage(QString::fromStdString("The recording's aircraft (" + recording_->header.vehicle_file +
                                                     ") was not found: the default aircraft is shown"), 15000);
+  if (terrain) view_->set_terrain(terrain->parameters());
   show_aircraft(folder ? *folder : data_dir_ / "aircraft" / FlightSetup{}.aircraft);
   panels_->clear_plots();
   fault_box_->hide();

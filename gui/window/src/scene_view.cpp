@@ -20,6 +20,15 @@ scene::SceneOptions scene_options() {
   return o;
 }
 
+// The generator's inputs that change what is drawn; a user's elevation grid by identity (each
+// load is its own grid).
+bool same_terrain(const fdm::HeightfieldParameters& a, const fdm::HeightfieldParameters& b) {
+  const fdm::Geodetic &ra = a.airfield.reference, &rb = b.airfield.reference;
+  return a.elevation == b.elevation && a.seed == b.seed && a.hill_scale_m == b.hill_scale_m && a.cell_m == b.cell_m &&
+         a.half_extent_m == b.half_extent_m && ra.latitude_rad == rb.latitude_rad &&
+         ra.longitude_rad == rb.longitude_rad && ra.height_m == rb.height_m;
+}
+
 }  // namespace
 
 SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent), scene_(std::make_unique<scene::Scene>(scene_options())) {
@@ -59,6 +68,19 @@ void SceneView::set_view(scene::View v) {
 void SceneView::hat_pan(int x, int y, double dt_s) {
   if (request_.view != scene::View::Cockpit || (x == 0 && y == 0)) return;
   scene::hat_pan(request_.view_parameters, x, y, dt_s);
+  update();
+}
+
+void SceneView::set_terrain(const fdm::HeightfieldParameters& terrain) {
+  if (same_terrain(scene_->terrain().parameters(), terrain)) return;
+  scene::SceneOptions o = scene_options();
+  o.terrain = terrain;
+  makeCurrent();  // the old scene's GL objects are freed in their context (a no-op before the first show)
+  auto next = std::make_unique<scene::Scene>(o);
+  viewer_->setSceneData(next->root());
+  scene_ = std::move(next);
+  doneCurrent();
+  checked_ = false;  // the new scene's shaders are checked at its first frame
   update();
 }
 

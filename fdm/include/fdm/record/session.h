@@ -46,9 +46,10 @@ RecordingHeader located(RecordingHeader h, const std::filesystem::path& recordin
 /// The environment and the simulation, at its initial conditions, that the header describes.
 /// The terrain comes from the header's scenario file (FileError if it cannot be read), flat
 /// without one.
-Environment environment_of(const RecordingHeader& h);
+/// `options` decode the scenario's elevation file where the FDM cannot (a 16-bit PNG).
+Environment environment_of(const RecordingHeader& h, const ScenarioOptions& options = {});
 Simulation simulation_of(const RecordingHeader& h, std::shared_ptr<const Vehicle> vehicle);
 /// Loads the header's vehicle file (FileError if it cannot be read) and builds the simulation.
-Simulation load_simulation(const RecordingHeader& h);
+Simulation load_simulation(const RecordingHeader& h, const ScenarioOptions& options = {});
 
 }  // namespace fdm::record

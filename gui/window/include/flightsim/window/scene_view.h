@@ -37,6 +37,9 @@ class SceneView : public QOpenGLWidget {
   /// The cameras' settings: the head's turn in the cockpit (the mouse pans it), the chase and orbit distances.
   const scene::ViewParameters& view_parameters() const { return request_.view_parameters; }
   void set_hud(bool on);
+  /// Draws the world over this terrain (a flight's or a replay's: a user's elevation file, or
+  /// the generated default); the scene is rebuilt when it differs from the one drawn.
+  void set_terrain(const fdm::HeightfieldParameters& terrain);
   /// A hat's or the look keys' push on the cockpit view's head over dt_s (scene::hat_pan); x, y
   /// -1, 0 or +1. Nothing in the other views.
   void hat_pan(int x, int y, double dt_s);
