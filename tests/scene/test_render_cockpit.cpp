@@ -91,11 +91,16 @@ double needle_angle_deg(const osg::Image& img, const osg::Vec2d& c, double R_px,
 
 double angle_diff_deg(double a, double b) { return std::remainder(a - b, 360.0); }
 
+// The gauge's dial radius in the picture's pixels.
+double dial_radius_px(GaugeShot& shot) {
+  return (shot.project(shot.gauge->radius_m, 0) - shot.project(0, 0)).length();
+}
+
 TEST(RenderCockpit, TheAirspeedNeedlePointsAtTheSnapshotsAirspeed) {
   GaugeShot shot("c172", InstrumentKind::Airspeed);
   ASSERT_NE(shot.gauge, nullptr) << "the C172's panel.xml has an airspeed indicator";
-  const osg::Vec2d c = shot.project(0, 0), edge = shot.project(shot.gauge->radius_m, 0);
-  const double R_px = (edge - c).length();
+  const osg::Vec2d c = shot.project(0, 0);
+  const double R_px = dial_radius_px(shot);
   ASSERT_GT(R_px, 25.0) << "the dial fills the picture";
   osg::ref_ptr<osg::Image> images[2];
   const double speeds_kt[2] = {65.0, 120.0};
@@ -126,8 +131,8 @@ TEST(RenderCockpit, TheAirspeedNeedlePointsAtTheSnapshotsAirspeed) {
 TEST(RenderCockpit, TheFlapsIndicatorHasAScaleAndItsNeedleShowsTheFlaps) {
   GaugeShot shot("c172", InstrumentKind::FlapsTrim);
   ASSERT_NE(shot.gauge, nullptr) << "the C172's panel.xml has a flaps indicator";
-  const osg::Vec2d c = shot.project(0, 0), edge = shot.project(shot.gauge->radius_m, 0);
-  const double R_px = (edge - c).length();
+  const osg::Vec2d c = shot.project(0, 0);
+  const double R_px = dial_radius_px(shot);
   ASSERT_GT(R_px, 25.0) << "the dial fills the picture";
   shot.snapshot.surfaces.flaps = 0.5;
   osg::ref_ptr<osg::Image> img = shot.render();
