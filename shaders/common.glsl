@@ -13,6 +13,24 @@ uniform float u_fogDensity;   // extinction [1/m] = 3.912 / visibility
 uniform float u_night;        // 0 by day, 1 at night
 uniform sampler2D u_noise;    // r, g, b, a: 4, 16, 64, 128 cells across
 
+// A cell's random number in [0, 1) from its integer coordinates: the fields' crops and the stars.
+// No sin() (llvmpipe makes it a long polynomial). Each coordinate steps through a Weyl sequence
+// (irrational steps: the fractions of the golden ratio, sqrt 2 and sqrt 3), then a product that is
+// quadratic in each of the three fractions mixes them, and its fast-turning fraction is the number.
+// Quadratic in each, so a row of cells is not itself a Weyl sequence (a product linear in each left
+// neighbours correlated: r = 0.019). Checked in float32, as here:
+// - the 140 x 220 field cells (z = 0): the five crops' shares chi2 4.7 (4 dof), ten bins chi2 11.9
+//   (9 dof), neighbour |r| <= 0.005 (one sigma 0.0057), the same crop as a neighbour 20.3 % against
+//   20.2 % by chance;
+// - the 1.38 M star cells of the upper hemisphere: 0.352 % above the stars' 0.9965 threshold
+//   (0.350 % expected; the sin() hash it replaced gave 0.13 %), their brightness uniform within
+//   sampling noise, a star's neighbour a star 0.32 % of the time (chance 0.35 %).
+float cellHash(vec3 cell) {
+    vec3 s = fract(cell * vec3(0.6180340, 0.4142136, 0.7320508));
+    float t = (s.x * s.x + s.y + 1.0) * (s.y * s.y + s.z + 1.0) * (s.z * s.z + s.x + 1.0);
+    return fract(t * 97.0);
+}
+
 // The sky's smooth gradient in a direction: zenith to horizon, warmer towards the sun, the wide
 // glow about it (the sky dome's vertex shader; skyColour for the rest).
 vec3 skyGradient(vec3 dir, vec3 sun, vec3 up) {

@@ -5,8 +5,6 @@
 varying vec3 v_dir;
 varying vec3 v_gradient;  // sky.vert
 
-float starHash(vec3 p) { return fract(sin(dot(p, vec3(12.9898, 78.233, 37.719))) * 43758.5453); }
-
 void main() {
     vec3 d = normalize(v_dir);
     vec3 c = withGroundHaze(v_gradient + sunGlow(dot(d, u_sunWorld), true), d.z);
@@ -14,7 +12,7 @@ void main() {
 #ifdef STARS
     if (d.z > 0.0) {
         vec3 cell = floor(d * 420.0);
-        float h = starHash(cell);
+        float h = cellHash(cell);
         float star = step(0.9965, h) * (h - 0.9965) / 0.0035;
         c += vec3(star * smoothstep(0.3, 1.0, u_night) * smoothstep(0.0, 0.25, d.z) * 0.9);
     }

@@ -10,28 +10,13 @@ varying vec2 v_world;
 varying float v_macro;  // terrain.vert
 varying vec3 v_light;   // terrain.vert
 
-// A cell's random number in [0, 1), without sin() (llvmpipe makes it a long polynomial). The cell's
-// two integer coordinates first step through Weyl sequences (irrational steps: the fractional parts
-// of the golden ratio and of sqrt 2), then a product that is quadratic in each of the two fractions
-// mixes them, and its fast-turning fraction is the number. Quadratic in each coordinate, so a row
-// or a column of cells is not itself a Weyl sequence (a product linear in each left neighbours
-// correlated: r = 0.019 in y). Checked over the 140 x 220 cells around the field (float32, as here):
-// the five crops' shares within 1.4 sigma of their thresholds' (chi2 1.95, 4 dof), ten bins uniform
-// (chi2 9.5, 9 dof), neighbour correlations |r| <= 0.006 (one sigma is 0.0057), and a neighbour of the
-// same crop 20.0 % of the time against 20.2 % by chance.
-float hash(vec2 cell) {
-    vec2 s = fract(cell * vec2(0.6180340, 0.4142136));
-    float t = (s.x * s.x + s.y + 1.0) * (s.y * s.y + s.x + 2.0);
-    return fract(t * 211.0);
-}
-
 #ifdef HAS_FIELD
 // Fields: a patchwork of rectangles on a slightly rotated grid, with crop rows and hedges.
 vec3 fieldColour(vec2 w, vec4 mid, float dist) {
     vec2 r = mat2(0.96, -0.28, 0.28, 0.96) * w + (mid.rg - 0.5) * 60.0;
     vec2 size = vec2(240.0, 150.0);
     vec2 cell = floor(r / size);
-    float id = hash(cell);
+    float id = cellHash(vec3(cell, 0.0));
     vec3 crop = id < 0.22 ? vec3(0.66, 0.58, 0.33)      // ripe wheat
               : id < 0.40 ? vec3(0.42, 0.33, 0.22)      // ploughed
               : id < 0.62 ? vec3(0.36, 0.50, 0.18)      // young crop
