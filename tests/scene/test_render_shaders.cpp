@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "render_fixture.h"
@@ -69,6 +70,25 @@ TEST(RenderShaders, AnErrorInAVariantIsReportedByItsLine) {
   EXPECT_NE(what.find((dir / "terrain.frag").string() + ":" + std::to_string(line) + ":"), std::string::npos)
       << "error: '" << what << "'";
   EXPECT_NE(what.find("with HAS_ROCK defined"), std::string::npos) << what;
+  fs::remove_all(dir);
+}
+
+// The renderer checks each scene it is given, even one built where a destroyed scene was (the same
+// address: a renderer that remembered the scene by its address took it for the one it had checked).
+TEST(RenderShaders, AScenePutWhereAnotherWasIsCheckedToo) {
+  const fs::path dir = broken_shader_dir(4);
+  scene::SceneOptions o;
+  o.terrain.half_extent_m = 2000.0;
+  o.trees = false;
+  std::optional<scene::Scene> s(std::in_place, o);
+  renderer().draw(*s, on_threshold(*s), {});
+  const scene::Scene* first = &*s;
+  o.shader_dir = dir;
+  s.reset();
+  s.emplace(o);
+  ASSERT_EQ(&*s, first);  // the case this test is about
+  EXPECT_THROW(renderer().draw(*s, on_threshold(*s), {}), scene::ShaderError);
+  s.reset();
   fs::remove_all(dir);
 }
 

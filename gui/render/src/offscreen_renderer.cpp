@@ -40,11 +40,11 @@ OffscreenRenderer::~OffscreenRenderer() {
 }
 
 void OffscreenRenderer::attach(scene::Scene& scene) {
-  if (viewer_->getSceneData() != scene.root()) viewer_->setSceneData(scene.root());
-  if (checked_ != &scene) {
-    scene.shaders().check(*viewer_->getCamera()->getGraphicsContext()->getState());
-    checked_ = &scene;
-  }
+  // The viewer holds the root it draws, so a new scene's root never has the address of the one
+  // drawn last (a Scene's own address could be reused after it is destroyed).
+  if (viewer_->getSceneData() == scene.root()) return;
+  viewer_->setSceneData(scene.root());
+  scene.shaders().check(*viewer_->getCamera()->getGraphicsContext()->getState());
 }
 
 void OffscreenRenderer::warm_up(scene::Scene& scene, const fdm::rt::Snapshot& s, scene::FrameRequest r) {

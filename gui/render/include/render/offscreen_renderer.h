@@ -31,12 +31,11 @@ class OffscreenRenderer {
   int height() const { return height_; }
 
  private:
-  void attach(scene::Scene& scene);  // the scene drawn from now on; its shaders checked once
+  void attach(scene::Scene& scene);  // the scene drawn from now on; its shaders checked when it changes
   struct Context;
   int width_, height_;
   std::unique_ptr<Context> context_;
   osg::ref_ptr<osgViewer::Viewer> viewer_;
-  scene::Scene* checked_ = nullptr;  // the scene whose shaders were checked last
 };
 
 }  // namespace flightsim::render
