@@ -12,6 +12,7 @@ HalfWing::HalfWing(HalfWingData d) : d_(std::move(d)) {
   const HalfWingData::GroundEffect& g = d_.ground_effect;
   ground_effect_reach_m_ = g.span_m * std::max(g.lift_factor.last_breakpoint(), g.drag_factor.last_breakpoint());
   centre_distance_m_ = d_.aerodynamic_centre_body_m.norm();
+  far_factors_ = ground_effect(std::numeric_limits<double>::infinity());
 }
 
 double HalfWing::aileron_deflection_rad(const Controls& controls) const {
@@ -64,8 +65,11 @@ double HalfWing::height_above_ground_m(const FlightConditions& c) const {
 
 ForcesMoments HalfWing::compute(const FlightConditions& c) const {
   const LocalFlow flow = local_flow(c, d_.aerodynamic_centre_body_m);
-  const GroundEffectFactors ge = d_.ground_effect.lift_factor.empty() ? GroundEffectFactors{}
-                                                                       : ground_effect(height_above_ground_m(c));
+  GroundEffectFactors ge;
+  if (!d_.ground_effect.lift_factor.empty()) {
+    const double h = height_above_ground_m(c);
+    ge = h == std::numeric_limits<double>::infinity() ? far_factors_ : ground_effect(h);
+  }
   return surface_forces(flow, coefficients(d_.tables.angles_read(flow), c.controls, ge), d_.area_m2, d_.chord_m,
                         d_.aerodynamic_centre_body_m);
 }

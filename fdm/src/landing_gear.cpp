@@ -68,16 +68,20 @@ void LandingGearLeg::initialize(std::span<double>, std::span<double> d) const {
   std::fill(d.begin(), d.end(), 0.0);  // no anchor, not slipping
 }
 
+bool LandingGearLeg::above_highest_ground(const FlightConditions& c) const {
+  if (c.terrain == nullptr) return true;
+  // 1 m covers the Earth's curvature over the leg's length many times over. Only the wheel's
+  // depth below the body origin is needed (the down row of T_ned_from_body).
+  const double re_down = c.T_body_from_ned.col(2).dot(p_.contact_body_m);
+  return c.position.height_m - re_down > c.terrain->highest_elevation_m() + 1.0;
+}
+
 GearContact LandingGearLeg::evaluate(const FlightConditions& c, std::span<const double> d) const {
   GearContact g;
-  if (c.terrain == nullptr) return g;
-  // The terrain under the unloaded wheel, unless the wheel is above the highest ground (1 m
-  // covers the Earth's curvature over the leg's length many times over). Only the wheel's depth
-  // below the body origin is needed for that (the down row of T_ned_from_body): in flight the
-  // leg stops here, before the frames below.
+  // The terrain under the unloaded wheel, unless the wheel is above the highest ground: in
+  // flight the leg stops here, before the frames below.
+  if (above_highest_ground(c)) return g;
   const double h = c.position.height_m;
-  const double re_down = c.T_body_from_ned.col(2).dot(p_.contact_body_m);
-  if (h - re_down > c.terrain->highest_elevation_m() + 1.0) return g;
   const Eigen::Matrix3d T_ned_from_body = c.T_body_from_ned.transpose();
   const Eigen::Vector3d re = T_ned_from_body * p_.contact_body_m;  // NED from the body origin
   const Geodetic w = geodetic_at_offset(c, re);
@@ -180,15 +184,17 @@ GearContact LandingGearLeg::evaluate(const FlightConditions& c, std::span<const 
 
 ForcesMoments LandingGearLeg::compute_with_state(const FlightConditions& c, std::span<const double>,
                                                  std::span<const double> discrete, std::span<double>) const {
+  // In flight, nothing: without building the contact record (most of a leg's cost in the air).
+  if (above_highest_ground(c)) return {};
   return evaluate(c, discrete).forces;
 }
 
 void LandingGearLeg::update(const FlightConditions& c, std::span<const double>, std::span<double> d, double) const {
+  // In the air: no anchor; the next touchdown sets a new one.
+  const auto release = [d] { std::fill(d.begin(), d.end(), 0.0); };
+  if (above_highest_ground(c)) return release();
   const GearContact g = evaluate(c, d);
-  if (!g.in_contact || !(g.normal_force_N > 0.0)) {
-    std::fill(d.begin(), d.end(), 0.0);  // in the air: the next touchdown sets a new anchor
-    return;
-  }
+  if (!g.in_contact || !(g.normal_force_N > 0.0)) return release();
   const double s0 = g.mu.mu_static / p_.breakaway_m;
   double dr = g.anchor_offset_ned_m.dot(g.rolling_ned);
   double dl = g.anchor_offset_ned_m.dot(g.lateral_ned);

@@ -4,7 +4,12 @@
 
 namespace fdm {
 
-Stabilizer::Stabilizer(StabilizerData d) : d_(std::move(d)) { require_non_negative(d_.area_m2, "stabilizer area"); }
+Stabilizer::Stabilizer(StabilizerData d) : d_(std::move(d)) {
+  require_non_negative(d_.area_m2, "stabilizer area");
+  // A tail whose tables are all absent (the C172's: its elevator alone) never reads its angle.
+  reads_angle_ = d_.kind == StabilizerKind::Horizontal ? !d_.lift.empty() || !d_.drag.empty()
+                                                        : !d_.side_force.empty() || !d_.drag.empty();
+}
 
 double Stabilizer::tail_alpha_rad(double local_alpha_rad, double wing_alpha_rad) const {
   return local_alpha_rad + d_.incidence_rad - d_.downwash_per_alpha * wing_alpha_rad;
@@ -37,10 +42,17 @@ void Stabilizer::add_deflections(const Controls& positions, SurfaceDeflections& 
 ForcesMoments Stabilizer::compute(const FlightConditions& c) const {
   const LocalFlow flow = local_flow(c, d_.aerodynamic_centre_body_m);
   // The horizontal tail reads only alpha (its own and the wing's, for the downwash), the fin only
-  // beta: the angle that is not read is not computed (0 here).
+  // beta, and neither without a table of it: the angle that is not read is not computed (0 here;
+  // an absent table is 0 whatever its argument).
   const bool horizontal = d_.kind == StabilizerKind::Horizontal;
-  const AeroAngles local = horizontal ? AeroAngles{flow.alpha_rad(), 0.0} : AeroAngles{0.0, flow.beta_rad()};
-  const double wing_alpha_rad = horizontal ? c.alpha_rad() : 0.0;
+  AeroAngles local;
+  double wing_alpha_rad = 0.0;
+  if (reads_angle_ && horizontal) {
+    local.alpha_rad = flow.alpha_rad();
+    wing_alpha_rad = c.alpha_rad();
+  } else if (reads_angle_) {
+    local.beta_rad = flow.beta_rad();
+  }
   const Coefficients k = coefficients(local, wing_alpha_rad, c.controls);
   // No moment coefficients: the moment is r_AC x F alone (2.62).
   return surface_forces(flow, k, d_.area_m2, 0.0, d_.aerodynamic_centre_body_m);

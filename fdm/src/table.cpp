@@ -6,10 +6,6 @@
 
 namespace fdm {
 namespace {
-// Exact at both ends: a + (b - a) * 1 can differ from b by an ulp, and a clamped lookup must
-// return the end value itself.
-double lerp(double a, double b, double t) { return t == 1.0 ? b : a + (b - a) * t; }
-
 // More breakpoints than this in one bin of the index: the binary search instead.
 constexpr std::size_t kMaxStepsPerBin = 3;
 
@@ -30,14 +26,6 @@ Breakpoints::Breakpoints(std::vector<double> values) : values_(std::move(values)
                                   std::to_string(i + 1) + " is not greater than the one before it");
   }
   build_index();
-}
-
-// The bin of x in (front, back): it never decreases as x grows (a rounded subtraction, a product
-// by a positive constant and the truncation are each monotonic), which is all the index relies on.
-std::size_t Breakpoints::bin(double x) const {
-  const double k = (x - values_.front()) * bins_per_unit_;
-  // Through a signed integer: one instruction, where a conversion to std::size_t takes several.
-  return k < bins_ ? static_cast<std::size_t>(static_cast<std::int64_t>(k)) : first_cell_.size() - 1;
 }
 
 void Breakpoints::build_index() {
@@ -74,31 +62,8 @@ std::size_t Breakpoints::search(double x) const {
   return static_cast<std::size_t>(base - v);
 }
 
-Breakpoints::Cell Breakpoints::locate(double x) const {
-  const std::size_t n = values_.size();
-  if (n == 1 || !(x > values_.front())) return {0, 0.0};  // also catches NaN: clamp low
-  if (x >= values_.back()) return {n - 2, 1.0};
-  // The last breakpoint at or below x: from the first candidate of x's bin, the next breakpoints
-  // while they are at or below x (at most kMaxStepsPerBin; v[n-1] > x ends the walk).
-  const double* v = values_.data();
-  std::size_t i = 0;
-  if (indexed()) {
-    i = first_cell_[bin(x)];
-    while (v[i + 1] <= x) ++i;
-  } else {
-    i = search(x);
-  }
-  return {i, (x - v[i]) / (v[i + 1] - v[i])};
-}
-
 Table1D::Table1D(std::vector<double> x, std::vector<double> y) : x_(std::move(x)), y_(std::move(y)) {
   require_size(y_.size(), x_.size(), "1-D table");
-}
-
-double Table1D::operator()(double x) const {
-  if (y_.size() == 1) return y_[0];
-  const auto c = x_.locate(x);
-  return lerp(y_[c.index], y_[c.index + 1], c.fraction);
 }
 
 Table2D::Table2D(std::vector<double> x, std::vector<double> y, std::vector<double> values)
@@ -112,9 +77,9 @@ double Table2D::operator()(double x, double y) const {
   const auto cy = y_.locate(y);
   const std::size_t i1 = std::min(cx.index + 1, x_.size() - 1), j1 = std::min(cy.index + 1, ny - 1);
   auto at = [&](std::size_t i, std::size_t j) { return v_[i * ny + j]; };
-  const double lo = lerp(at(cx.index, cy.index), at(cx.index, j1), cy.fraction);
-  const double hi = lerp(at(i1, cy.index), at(i1, j1), cy.fraction);
-  return lerp(lo, hi, cx.fraction);
+  const double lo = table_lerp(at(cx.index, cy.index), at(cx.index, j1), cy.fraction);
+  const double hi = table_lerp(at(i1, cy.index), at(i1, j1), cy.fraction);
+  return table_lerp(lo, hi, cx.fraction);
 }
 
 Table3D::Table3D(std::vector<double> x, std::vector<double> y, std::vector<double> z, std::vector<double> values)
@@ -131,11 +96,11 @@ double Table3D::operator()(double x, double y, double z) const {
   const std::size_t j1 = std::min(cy.index + 1, ny - 1), k1 = std::min(cz.index + 1, nz - 1);
   auto at = [&](std::size_t i, std::size_t j, std::size_t k) { return v_[(i * ny + j) * nz + k]; };
   auto plane = [&](std::size_t i) {
-    const double lo = lerp(at(i, cy.index, cz.index), at(i, cy.index, k1), cz.fraction);
-    const double hi = lerp(at(i, j1, cz.index), at(i, j1, k1), cz.fraction);
-    return lerp(lo, hi, cy.fraction);
+    const double lo = table_lerp(at(i, cy.index, cz.index), at(i, cy.index, k1), cz.fraction);
+    const double hi = table_lerp(at(i, j1, cz.index), at(i, j1, k1), cz.fraction);
+    return table_lerp(lo, hi, cy.fraction);
   };
-  return lerp(plane(cx.index), plane(i1), cx.fraction);
+  return table_lerp(plane(cx.index), plane(i1), cx.fraction);
 }
 
 }  // namespace fdm

@@ -76,6 +76,7 @@ class HalfWing final : public ForceModel {
   // Per-wing constants of height_above_ground_m's early exit, computed once at construction.
   double centre_distance_m_ = 0.0;    // |r_AC|
   double ground_effect_reach_m_ = 0.0;  // the height above which the factors hold their end values
+  GroundEffectFactors far_factors_;     // ground_effect(+inf): out of reach, the tables' end values
 };
 
 }  // namespace fdm

@@ -125,6 +125,8 @@ class LandingGearLeg final : public ForceModel {
             ComponentReadings& readings) const override;
 
  private:
+  /// No terrain, or the unloaded wheel more than 1 m above the terrain's highest point: no contact.
+  bool above_highest_ground(const FlightConditions& c) const;
   LandingGearParams p_;
 };
 

@@ -56,6 +56,7 @@ class Stabilizer final : public ForceModel {
 
  private:
   StabilizerData d_;
+  bool reads_angle_ = true;  // it has a table of alpha_h (horizontal) or of beta (vertical)
 };
 
 }  // namespace fdm

@@ -21,12 +21,12 @@ class Breakpoints {
     std::size_t index;
     double fraction;
   };
-  Cell locate(double x) const;
+  inline Cell locate(double x) const;
   /// Whether locate() goes through the uniform-grid index (false: the binary search).
   bool indexed() const { return !first_cell_.empty(); }
 
  private:
-  std::size_t bin(double x) const;
+  inline std::size_t bin(double x) const;
   std::size_t search(double x) const;  // the binary search, for any x in (front, back)
   void build_index();
 
@@ -38,10 +38,19 @@ class Breakpoints {
   double bins_ = 0.0;  // first_cell_.size()
 };
 
+/// a + (b - a) t, exact at both ends: a + (b - a) * 1 can differ from b by an ulp, and a
+/// clamped lookup must return the end value itself.
+inline double table_lerp(double a, double b, double t) { return t == 1.0 ? b : a + (b - a) * t; }
+
 class Table1D {
  public:
   Table1D(std::vector<double> x, std::vector<double> y);
-  double operator()(double x) const;
+  // Inline: a step makes about a hundred lookups, most of them a few instructions long.
+  double operator()(double x) const { return y_.size() == 1 ? y_[0] : at(x_.locate(x)); }
+  /// The value in the cell of x().locate(x) (or of an equal list of breakpoints' locate(x)).
+  double at(Breakpoints::Cell c) const {
+    return y_.size() == 1 ? y_[0] : table_lerp(y_[c.index], y_[c.index + 1], c.fraction);
+  }
   const Breakpoints& x() const { return x_; }
 
  private:
@@ -70,5 +79,30 @@ class Table3D {
   Breakpoints x_, y_, z_;
   std::vector<double> v_;
 };
+
+// The bin of x in (front, back): it never decreases as x grows (a rounded subtraction, a product
+// by a positive constant and the truncation are each monotonic), which is all the index relies on.
+inline std::size_t Breakpoints::bin(double x) const {
+  const double k = (x - values_.front()) * bins_per_unit_;
+  // Through a signed integer: one instruction, where a conversion to std::size_t takes several.
+  return k < bins_ ? static_cast<std::size_t>(static_cast<std::int64_t>(k)) : first_cell_.size() - 1;
+}
+
+inline Breakpoints::Cell Breakpoints::locate(double x) const {
+  const std::size_t n = values_.size();
+  if (n == 1 || !(x > values_.front())) return {0, 0.0};  // also catches NaN: clamp low
+  if (x >= values_.back()) return {n - 2, 1.0};
+  // The last breakpoint at or below x: from the first candidate of x's bin, the next breakpoints
+  // while they are at or below x (at most kMaxStepsPerBin; v[n-1] > x ends the walk).
+  const double* v = values_.data();
+  std::size_t i = 0;
+  if (indexed()) {
+    i = first_cell_[bin(x)];
+    while (v[i + 1] <= x) ++i;
+  } else {
+    i = search(x);
+  }
+  return {i, (x - v[i]) / (v[i + 1] - v[i])};
+}
 
 }  // namespace fdm
