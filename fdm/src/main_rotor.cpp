@@ -32,6 +32,8 @@ MainRotor::MainRotor(const MainRotorParameters& p) : p_(p) {
   const double r2 = p_.blades.radius_m * p_.blades.radius_m;
   lock_per_density_ = p_.blades.lift_slope_per_rad * p_.blades.chord_m * r2 * r2 / p_.blade_flap_inertia_kgm2;
   rotor_from_body_ = rotor::rotor_from_body(p_.shaft_tilt_rad);
+  const double up = p_.rotation == rotor::Rotation::CounterClockwise ? 1.0 : -1.0;
+  spin_axis_body_ = -up * rotor_from_body_.row(2).transpose();  // counter-clockwise from above: up the shaft
 }
 
 double MainRotor::hub_height_m(const FlightConditions& c) const {
@@ -47,17 +49,16 @@ double MainRotor::root_pitch_rad(double collective) const {
 
 MainRotorOutput MainRotor::evaluate(const FlightConditions& c, double omega) const {
   MainRotorOutput o;
-  const double up = p_.rotation == rotor::Rotation::CounterClockwise ? 1.0 : -1.0;
-  o.spin_axis_body = -up * rotor_from_body_.row(2).transpose();  // counter-clockwise from above: up the shaft
+  o.spin_axis_body = spin_axis_body_;
   if (!(omega > kMinOmega)) return o;
 
   // Hub velocity and body rates, body -> rotor -> control -> control-wind (2.101)-(2.108).
   const Eigen::Vector3d v_hub_b = c.vel_air_body_mps + c.omega_air_body_rps.cross(p_.hub_body_m);
   const double back = cyclic_tilt(c.controls.pitch, p_.cyclic_forward_rad, p_.cyclic_aft_rad);
   const double right = cyclic_tilt(c.controls.roll, p_.cyclic_left_rad, p_.cyclic_right_rad);
-  const Eigen::Matrix3d control_from_body = rotor::control_from_rotor(back, right) * rotor_from_body_;
-  const Eigen::Matrix3d wind_from_body = rotor::wind_from_control(Eigen::Vector3d(control_from_body * v_hub_b)) *
-                                         control_from_body;
+  const Eigen::Matrix3d control_from_body = rotor::control_from_body(back, right, rotor_from_body_);
+  const Eigen::Matrix3d wind_from_body =
+      rotor::wind_from_body(Eigen::Vector3d(control_from_body * v_hub_b), control_from_body);
   const Eigen::Vector3d v_cw = wind_from_body * v_hub_b;
   const Eigen::Vector3d w_cw = wind_from_body * c.omega_air_body_rps;
 
@@ -86,11 +87,13 @@ MainRotorOutput MainRotor::evaluate(const FlightConditions& c, double omega) con
   o.thrust_coefficient = ti.thrust_coefficient;
   o.thrust_N = ti.thrust_coefficient * force_scale;
   o.lambda_0 = ti.lambda_0, o.lambda_1c = in.lambda_1c, o.mu = in.mu, o.mu_z = in.mu_z;
-  const double h = rotor::profile_h_force_coefficient(b, in, ti.thrust_coefficient) * force_scale;
+  const rotor::ShaftCoefficients shaft =
+      rotor::torque_and_h_force_coefficients(b, in, ti.thrust_coefficient, o.flapping.beta_1c);
+  const double h = shaft.h_force * force_scale;
   const Eigen::Vector3d f_cw = o.thrust_N * rotor::disc_normal_up(o.flapping, p_.rotation) - h * Eigen::Vector3d::UnitX();
   o.loads.force_body_N = wind_from_body.transpose() * f_cw;
   o.loads.moment_body_Nm = p_.hub_body_m.cross(o.loads.force_body_N);
-  o.torque_Nm = rotor::torque_coefficient(b, in, ti.thrust_coefficient, o.flapping.beta_1c) * force_scale * blades.radius_m;
+  o.torque_Nm = shaft.torque * force_scale * blades.radius_m;
   o.power_W = o.torque_Nm * omega;
   return o;
 }

@@ -19,6 +19,19 @@ Eigen::Matrix3d control_from_rotor(double back, double right) {
   return roll * pitch;
 }
 
+Eigen::Matrix3d control_from_body(double back, double right, const Eigen::Matrix3d& r) {
+  const double cb = std::cos(back), sb = std::sin(back), cr = std::cos(right), sr = std::sin(right);
+  // control_from_rotor's rows: roll * pitch with its zeros and ones multiplied out.
+  const double c[3][3] = {{cb, 0.0, -sb}, {sr * sb, cr, sr * cb}, {cr * sb, -sr, cr * cb}};
+  Eigen::Matrix3d t;
+  for (int i = 0; i < 3; ++i) {
+    t(i, 0) = c[i][0] * r(0, 0) + c[i][2] * r(2, 0);  // rotor_from_body's column (cos, 0, -sin)
+    t(i, 1) = c[i][1];                                // (0, 1, 0)
+    t(i, 2) = c[i][0] * r(0, 2) + c[i][2] * r(2, 2);  // (sin, 0, cos)
+  }
+  return t;
+}
+
 namespace {
 Eigen::Matrix3d about_z(double c, double s) {
   Eigen::Matrix3d t;
@@ -32,6 +45,18 @@ Eigen::Matrix3d wind_from_control(double az) { return about_z(std::cos(az), std:
 Eigen::Matrix3d wind_from_control(const Eigen::Vector3d& v) {
   const double h = std::hypot(v.x(), v.y());
   return h > 0.0 ? about_z(v.x() / h, v.y() / h) : about_z(1.0, 0.0);
+}
+
+Eigen::Matrix3d wind_from_body(const Eigen::Vector3d& v, const Eigen::Matrix3d& m) {
+  const double h = std::hypot(v.x(), v.y());
+  const double c = h > 0.0 ? v.x() / h : 1.0, s = h > 0.0 ? v.y() / h : 0.0;
+  Eigen::Matrix3d t;
+  for (int j = 0; j < 3; ++j) {  // about_z(c, s) * m: rows (c, s, 0), (-s, c, 0), (0, 0, 1)
+    t(0, j) = c * m(0, j) + s * m(1, j);
+    t(1, j) = -s * m(0, j) + c * m(1, j);
+    t(2, j) = m(2, j);
+  }
+  return t;
 }
 
 Eigen::Vector3d disc_normal_up(const Flapping& f, Rotation r) {

@@ -30,10 +30,8 @@ void RotorSystem::initialize_in_flight(std::span<double> x, std::span<double> d)
 
 RotorSystem::Output RotorSystem::evaluate(const FlightConditions& c, std::span<const double> x,
                                           std::span<const double> d) const {
-  Output o;
   const RotorDriveState s = drive_state(x, d);
-  o.main = main_.evaluate(c, s.rotor_omega_rad_s);
-  o.tail = tail_.evaluate(c, s.rotor_omega_rad_s);
+  Output o{main_.evaluate(c, s.rotor_omega_rad_s), tail_.evaluate(c, s.rotor_omega_rad_s), {}, {}};
   const double load = o.main.torque_Nm + o.tail.torque_Nm * tail_.parameters().gear_ratio;
   o.drive = drive_.evaluate(c.controls, c.air, s, load);
 

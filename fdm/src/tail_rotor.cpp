@@ -12,6 +12,7 @@ TailRotor::TailRotor(const TailRotorParameters& p) : p_(p) {
   if (!(p_.thrust_axis_body.norm() > 0.0)) throw std::invalid_argument("tail rotor: the thrust axis is zero");
   p_.thrust_axis_body.normalize();
   blade_ = rotor::blade_parameters(p_.blades, rotor::Rotation::CounterClockwise);
+  area_ = rotor::disc_area_m2(p_.blades);
 }
 
 double TailRotor::root_pitch_rad(double pedal) const {
@@ -32,22 +33,23 @@ TailRotorOutput TailRotor::evaluate(const FlightConditions& c, double main_omega
   const rotor::BladeParameters& b = blade_;
   rotor::BladeInputs in;
   in.theta_0_rad = root_pitch_rad(c.controls.yaw);
-  in.mu = edgewise.norm() / tip_speed;
+  const double edge = edgewise.norm();
+  in.mu = edge / tip_speed;
   in.mu_z = -axial / tip_speed;
   const rotor::ThrustInflow ti = rotor::solve_thrust_and_inflow(b, in);
   in.lambda_0 = ti.lambda_0;
-  const double force_scale = c.air.density_kg_m3 * rotor::disc_area_m2(p_.blades) * tip_speed * tip_speed;
+  const double force_scale = c.air.density_kg_m3 * area_ * tip_speed * tip_speed;
   o.thrust_N = ti.thrust_coefficient * force_scale;
   o.lambda_0 = ti.lambda_0;
   // The profile drag's H force opposes the edgewise flow, as on the main rotor (its power is in
   // the energy balance of the torque through the work the airframe does against it).
-  const double h = rotor::profile_h_force_coefficient(b, in, ti.thrust_coefficient) * force_scale;
-  const double edge = edgewise.norm();
+  // No flapping: the tilt term of the energy balance vanishes (beta_1c = 0).
+  const rotor::ShaftCoefficients shaft = rotor::torque_and_h_force_coefficients(b, in, ti.thrust_coefficient, 0.0);
+  const double h = shaft.h_force * force_scale;
   o.loads.force_body_N = o.thrust_N * p_.thrust_axis_body;
   if (edge > 0.0) o.loads.force_body_N -= (h / edge) * edgewise;
   o.loads.moment_body_Nm = p_.hub_body_m.cross(o.loads.force_body_N);
-  // No flapping: the tilt term of the energy balance vanishes.
-  o.torque_Nm = rotor::torque_coefficient(b, in, ti.thrust_coefficient, 0.0) * force_scale * p_.blades.radius_m;
+  o.torque_Nm = shaft.torque * force_scale * p_.blades.radius_m;
   o.power_W = o.torque_Nm * omega;
   return o;
 }

@@ -107,5 +107,12 @@ double torque_coefficient(const BladeParameters& b, const BladeInputs& in, doubl
                           double beta_1c);
 /// The profile drag's in-plane force coefficient, sigma delta mu / 4 (aft in control-wind axes).
 double profile_h_force_coefficient(const BladeParameters& b, const BladeInputs& in, double thrust_coefficient);
+/// Both of the above at once, the profile drag worked out once for the two (the same numbers).
+struct ShaftCoefficients {
+  double torque = 0.0;   // C_Q
+  double h_force = 0.0;  // sigma delta mu / 4
+};
+ShaftCoefficients torque_and_h_force_coefficients(const BladeParameters& b, const BladeInputs& in,
+                                                  double thrust_coefficient, double beta_1c);
 
 }  // namespace fdm::rotor

@@ -61,6 +61,7 @@ class MainRotor {
   rotor::BladeParameters blade_;   // the Lock number set per evaluation, with the air density
   double lock_per_density_ = 0.0;  // a c R^4 / J_B
   Eigen::Matrix3d rotor_from_body_;
+  Eigen::Vector3d spin_axis_body_;  // unit, along the rotor's angular velocity
 };
 
 }  // namespace fdm

@@ -16,10 +16,19 @@ Eigen::Matrix3d rotor_from_body(double shaft_tilt_rad);
 /// rotor and +right for the clockwise one (a cos-psi pitch change tilts the disc towards psi = 90
 /// deg, the right side of one and the left side of the other).
 Eigen::Matrix3d control_from_rotor(double back_rad, double right_rad);
+/// control_from_rotor(back, right) * rotor_from_body, for a rotor_from_body of rotor_from_body()'s
+/// form (a turn about y), written out: the products by the two matrices' zeros and ones are left
+/// out and no other term is, so each entry is the product's to the bit (the terms dropped are
+/// zeros, which change no sum; test RotorFrames.TheWrittenOutFramesAreEigensProducts). This is the
+/// swashplate's frame from body axes, once per evaluation (two 3x3 products fewer).
+Eigen::Matrix3d control_from_body(double back_rad, double right_rad, const Eigen::Matrix3d& rotor_from_body);
 /// T(beta) of (2.46) about z by the wind azimuth: x into the relative wind.
 Eigen::Matrix3d wind_from_control(double wind_azimuth_rad);
 /// The same for the hub velocity in control axes (its azimuth; 0 when it has no horizontal part).
 Eigen::Matrix3d wind_from_control(const Eigen::Vector3d& v_control);
+/// wind_from_control(v_control) * control_from_body, written out as control_from_body() is (the
+/// products by the turn's zeros and one left out): the control-wind frame from body axes.
+Eigen::Matrix3d wind_from_body(const Eigen::Vector3d& v_control, const Eigen::Matrix3d& control_from_body);
 /// The tip-path plane's normal (up, unit) in control-wind axes (the z axis of the disc axes,
 /// reversed): beta_1c < 0 tilts it back; the blade at psi = 90 deg flapping up (beta_1s > 0) tilts
 /// it away from that side (left for the counter-clockwise rotor, right for the clockwise one).

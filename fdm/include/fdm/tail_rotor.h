@@ -38,6 +38,7 @@ class TailRotor {
  private:
   TailRotorParameters p_;
   rotor::BladeParameters blade_;
+  double area_ = 0.0;  // the disc's
 };
 
 }  // namespace fdm
