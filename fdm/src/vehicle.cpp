@@ -92,14 +92,21 @@ ForcesMoments Vehicle::forces(const FlightConditions& c) const {
 ForcesMoments Vehicle::forces(const FlightConditions& c, const ComponentStates& x, std::span<const double> d,
                               ComponentStates& x_dot) const {
   x_dot.setZero(static_cast<Eigen::Index>(continuous_count_));
-  const std::span<const double> xs(x.data(), static_cast<std::size_t>(x.size()));
-  const std::span<double> xd(x_dot.data(), static_cast<std::size_t>(x_dot.size()));
+  // Each model's slices by pointer and count (what subspan(offset, count) gives, without its
+  // dynamic-extent test), and the loop's bound held in a local: the virtual calls would make the
+  // compiler reload it from the vector on every pass. This loop runs ten times per evaluation.
+  const double* xs = x.data();
+  const double* ds = d.data();
+  double* xd = x_dot.data();
+  const std::size_t models = force_models_.size();
+  const std::shared_ptr<const ForceModel>* model = force_models_.data();
+  const Slice* slice = slices_.data();
   ForcesMoments total;
-  for (std::size_t i = 0; i < force_models_.size(); ++i) {
-    const Slice& s = slices_[i];
-    total += force_models_[i]->compute_with_state(c, xs.subspan(s.continuous_offset, s.continuous_count),
-                                                  d.subspan(s.discrete_offset, s.discrete_count),
-                                                  xd.subspan(s.continuous_offset, s.continuous_count));
+  for (std::size_t i = 0; i < models; ++i) {
+    const Slice& s = slice[i];
+    total += model[i]->compute_with_state(c, {xs + s.continuous_offset, s.continuous_count},
+                                          {ds + s.discrete_offset, s.discrete_count},
+                                          {xd + s.continuous_offset, s.continuous_count});
   }
   return total;
 }
