@@ -165,7 +165,7 @@ ThrustInflow solve_thrust_and_inflow(const BladeParameters& b, BladeInputs in) {
 double ground_effect_factor(double z_over_r, double mu, double lambda_0) {
   // Far from the ground ((R / 4z)^2 < 0.001, or no ground: an infinite or NaN height), or no
   // downwash to cushion: none.
-  if (!(z_over_r < 8.0) || !(lambda_0 > 0.0)) return 1.0;
+  if (!(z_over_r < kGroundEffectReach) || !(lambda_0 > 0.0)) return 1.0;
   const double g = 1.0 / (4.0 * std::max(z_over_r, 0.5));
   const double edgewise = mu / lambda_0;
   return 1.0 - g * g / (1.0 + edgewise * edgewise);

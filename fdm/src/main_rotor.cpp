@@ -36,6 +36,16 @@ MainRotor::MainRotor(const MainRotorParameters& p) : p_(p) {
   spin_axis_body_ = -up * rotor_from_body_.row(2).transpose();  // counter-clockwise from above: up the shaft
 }
 
+bool MainRotor::within_ground_effect_reach(const FlightConditions& c) const {
+  if (c.terrain == nullptr) return false;
+  // Above the highest ground by the ground effect's reach (8 R, where its factor is 1) with 1 m to
+  // spare (the Earth's curvature over the hub's offset, many times over), the factor is 1 without
+  // a terrain query. The hub's depth below the body origin is the down row of T_ned_from_body.
+  const double hub_down_m = c.T_body_from_ned.col(2).dot(p_.hub_body_m);
+  return c.position.height_m - hub_down_m <=
+         c.terrain->highest_elevation_m() + rotor::kGroundEffectReach * p_.blades.radius_m + 1.0;
+}
+
 double MainRotor::hub_height_m(const FlightConditions& c) const {
   if (c.terrain == nullptr) return std::numeric_limits<double>::infinity();
   const Geodetic hub = geodetic_at_offset(c, c.T_body_from_ned.transpose() * p_.hub_body_m);
@@ -77,7 +87,9 @@ MainRotorOutput MainRotor::evaluate(const FlightConditions& c, double omega) con
   in.weight_term = kG0 * p_.blade_first_moment_kgm / (p_.blade_flap_inertia_kgm2 * omega * omega);
   rotor::ThrustInflow ti = rotor::solve_thrust_and_inflow(b, in);
   // Near the ground: the factor from the inflow out of ground effect, then the solution again.
-  in.ground_effect = rotor::ground_effect_factor(hub_height_m(c) / blades.radius_m, in.mu, ti.lambda_0);
+  in.ground_effect = within_ground_effect_reach(c)
+                         ? rotor::ground_effect_factor(hub_height_m(c) / blades.radius_m, in.mu, ti.lambda_0)
+                         : 1.0;
   if (in.ground_effect < 1.0) ti = rotor::solve_thrust_and_inflow(b, in);
   in.lambda_0 = ti.lambda_0;
   in.lambda_1c = rotor::glauert_lambda_1c(ti.lambda_0, in.mu, in.mu_z);

@@ -90,6 +90,8 @@ Flapping flapping(const BladeParameters& b, const BladeInputs& in);
 /// power falls by that factor, at constant power the thrust rises by 1 / k. Held at z >= R / 2
 /// (the source model fails as z nears R / 4, below any skid height); 1 above 8 R.
 double ground_effect_factor(double height_over_radius, double mu, double lambda_0);
+/// The height over the radius from which ground_effect_factor is 1.
+inline constexpr double kGroundEffectReach = 8.0;
 /// The thrust and the uniform inflow that agree with each other: lambda_0 = uniform_inflow(C_T(lambda_0))
 /// (induced_velocity.h), C_T linear in lambda_0. lambda_0 - uniform_inflow(C_T(lambda_0)) increases
 /// strictly (C_T falls as lambda_0 grows), so the root is unique; it is bracketed by 0 and the

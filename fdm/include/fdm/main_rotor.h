@@ -54,6 +54,8 @@ class MainRotor {
   double root_pitch_rad(double collective) const;
   /// The hub's height above the terrain below it (infinite without terrain): the ground effect's z.
   double hub_height_m(const FlightConditions& c) const;
+  /// Whether the hub may be within the ground effect's reach of the terrain (its highest point).
+  bool within_ground_effect_reach(const FlightConditions& c) const;
 
  private:
   MainRotorParameters p_;
