@@ -38,14 +38,16 @@ AeroAngles AngleTables::angles_read(const LocalFlow& flow) const {
   return a;
 }
 
-Coefficients AngleTables::operator()(const AeroAngles& a) const {
+Coefficients AngleTables::operator()(const AeroAngles& a, SharedSearches shared) const {
   Coefficients k;
-  k.lift = lift(a.alpha_rad);
-  k.drag = drag(a.alpha_rad);
-  k.pitch = pitch(a.alpha_rad);
-  k.side = side_force(a.beta_rad);
-  k.roll = roll(a.beta_rad);
-  k.yaw = yaw(a.beta_rad);
+  const auto of_alpha = CoefficientTriple{lift, drag, pitch}(a.alpha_rad, shared.alpha);
+  const auto of_beta = CoefficientTriple{side_force, roll, yaw}(a.beta_rad, shared.beta);
+  k.lift = of_alpha.a;
+  k.drag = of_alpha.b;
+  k.pitch = of_alpha.c;
+  k.side = of_beta.a;
+  k.roll = of_beta.b;
+  k.yaw = of_beta.c;
   return k;
 }
 

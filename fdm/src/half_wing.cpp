@@ -13,6 +13,8 @@ HalfWing::HalfWing(HalfWingData d) : d_(std::move(d)) {
   ground_effect_reach_m_ = g.span_m * std::max(g.lift_factor.last_breakpoint(), g.drag_factor.last_breakpoint());
   centre_distance_m_ = d_.aerodynamic_centre_body_m.norm();
   far_factors_ = ground_effect(std::numeric_limits<double>::infinity());
+  shared_ = d_.tables.shared_searches();
+  flaps_one_search_ = CoefficientTriple::shared(d_.flap_lift, d_.flap_drag, d_.flap_pitch);
 }
 
 double HalfWing::aileron_deflection_rad(const Controls& controls) const {
@@ -26,10 +28,11 @@ void HalfWing::add_deflections(const Controls& positions, SurfaceDeflections& d)
 }
 
 Coefficients HalfWing::coefficients(const AeroAngles& local, const Controls& controls, GroundEffectFactors ge) const {
-  Coefficients k = d_.tables(local);
+  Coefficients k = d_.tables(local, shared_);
   const double flap = controls.flaps * d_.max_flap_rad;
   const double aileron = aileron_deflection_rad(controls);
-  const double flap_lift = d_.flap_lift(flap), flap_drag = d_.flap_drag(flap);
+  const auto flaps = CoefficientTriple{d_.flap_lift, d_.flap_drag, d_.flap_pitch}(flap, flaps_one_search_);
+  const double flap_lift = flaps.a, flap_drag = flaps.b;
   const double aileron_lift = d_.aileron_lift.increment(aileron), aileron_drag = d_.aileron_drag_per_rad * aileron;
   if (ge.lift == 1.0 && ge.drag == 1.0) {  // out of ground effect
     k.lift += flap_lift + aileron_lift;
@@ -39,7 +42,7 @@ Coefficients HalfWing::coefficients(const AeroAngles& local, const Controls& con
     k.lift = ge.lift * (k.lift + flap_lift) + aileron_lift;
     k.drag = cd0 + ge.drag * (k.drag - cd0 + flap_drag) + aileron_drag;
   }
-  k.pitch += d_.flap_pitch(flap);
+  k.pitch += flaps.c;
   return k;
 }
 

@@ -42,9 +42,12 @@ void MassSums::add(const MassElement& e) {
 }
 
 void MassSums::add_point_mass(double m, const Eigen::Vector3d& r) {
+  add_point_mass(m, r, skew(r) * skew(r));  // (2.210) with I0 = 0, see inertia_about_origin
+}
+
+void MassSums::add_point_mass(double m, const Eigen::Vector3d& r, const Eigen::Matrix3d& rr) {
   mass_kg += m;
   first_moment_kgm += m * r;
-  const Eigen::Matrix3d rr = skew(r) * skew(r);  // (2.210) with I0 = 0, see inertia_about_origin
   inertia_kgm2 -= m * rr;
 }
 

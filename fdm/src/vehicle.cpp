@@ -14,6 +14,12 @@ std::vector<double> initial_contents(const std::vector<FuelTank>& tanks) {
   for (const auto& t : tanks) kg.push_back(t.initial_kg);
   return kg;
 }
+
+std::vector<Eigen::Matrix3d> skew_squared(const std::vector<FuelTank>& tanks) {
+  std::vector<Eigen::Matrix3d> rr;
+  for (const auto& t : tanks) rr.push_back(skew(t.cm_body_m) * skew(t.cm_body_m));
+  return rr;
+}
 }  // namespace
 
 Vehicle::Vehicle(std::string name, std::vector<MassElement> mass_elements,
@@ -22,6 +28,7 @@ Vehicle::Vehicle(std::string name, std::vector<MassElement> mass_elements,
     : name_(std::move(name)),
       mass_elements_(std::move(mass_elements)),
       tanks_(std::move(tanks)),
+      tank_skew2_(skew_squared(tanks_)),
       stations_(std::move(stations)),
       load_limits_(std::move(load_limits)),
       dry_(sums_of(mass_elements_, stations_)),
@@ -46,7 +53,8 @@ Vehicle::Vehicle(std::string name, std::vector<MassElement> mass_elements,
 
 MassProperties Vehicle::mass_with_fuel(std::span<const double> fuel_kg) const {
   MassSums sums = dry_;
-  for (std::size_t i = 0; i < tanks_.size() && i < fuel_kg.size(); ++i) sums.add_point_mass(fuel_kg[i], tanks_[i].cm_body_m);
+  for (std::size_t i = 0; i < tanks_.size() && i < fuel_kg.size(); ++i)
+    sums.add_point_mass(fuel_kg[i], tanks_[i].cm_body_m, tank_skew2_[i]);
   // The elements were checked when the vehicle was built; fuel only adds non-negative point
   // masses, which keep the generalized mass matrix positive definite.
   return sums.properties_unchecked();

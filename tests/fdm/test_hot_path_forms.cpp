@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
 #include <vector>
@@ -117,6 +119,42 @@ TEST(HotPathForms, TablesAskOnlyForTheAnglesTheyRead) {
   EXPECT_EQ(of_alpha.angles_read(flow).beta_rad, 0.0);
   EXPECT_EQ(of_beta.angles_read(flow).alpha_rad, 0.0);
   EXPECT_EQ(of_beta.angles_read(flow).beta_rad, flow.beta_rad());
+}
+
+// One search for three tables on the same breakpoints gives each table's own lookup bit for bit,
+// at and between the breakpoints, beyond both ends and at NaN; tables on other breakpoints are not
+// found shared (their cells differ, and a shared search there would read the wrong cell).
+TEST(HotPathForms, OneSearchForTablesOnTheSameBreakpointsIsEachTablesLookup) {
+  const std::vector<double> beta{-0.349, 0.0, 0.349}, flap{0.0, 0.1745, 0.349, 0.5236};
+  fdm::AngleTables t;
+  t.side_force = fdm::Table1D(beta, {0.137, 0.0, -0.137});
+  t.roll = fdm::Table1D(beta, {0.2353, 0.0, -0.2353});
+  t.yaw = fdm::Table1D(beta, {-0.1498, 0.0, 0.1498});
+  t.lift = fdm::Table1D(flap, {0.0, 0.2, 0.3, 0.35});
+  t.drag = fdm::Table1D(flap, {0.0, 0.0186, 0.0319, 0.0427});
+  t.pitch = fdm::Table1D({0.0, 0.2, 0.4, 0.6}, {0.0, -0.0654, -0.0981, -0.114});  // other breakpoints
+  const fdm::AngleTables::SharedSearches shared = t.shared_searches();
+  EXPECT_TRUE(shared.beta);
+  EXPECT_FALSE(shared.alpha);
+  const fdm::AngleTables::SharedSearches all{true, true};
+  EXPECT_TRUE(fdm::CoefficientTriple::shared(t.lift, t.drag, t.lift));
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> x(-0.8, 0.8);
+  std::vector<double> points{std::numeric_limits<double>::quiet_NaN(), -1e9, 1e9};
+  for (double b : beta) points.insert(points.end(), {b, std::nextafter(b, -1.0), std::nextafter(b, 1.0)});
+  for (double f : flap) points.insert(points.end(), {f, std::nextafter(f, -1.0), std::nextafter(f, 1.0)});
+  for (int i = 0; i < 2000; ++i) points.push_back(x(rng));
+  for (double p : points) {
+    const fdm::Coefficients once = t({p, p}, shared), each = t({p, p});
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(once.side), std::bit_cast<std::uint64_t>(each.side)) << p;
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(once.roll), std::bit_cast<std::uint64_t>(each.roll)) << p;
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(once.yaw), std::bit_cast<std::uint64_t>(each.yaw)) << p;
+    const auto lift_drag = fdm::CoefficientTriple{t.lift, t.drag, t.lift}(p, true);
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(lift_drag.a), std::bit_cast<std::uint64_t>(t.lift(p))) << p;
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(lift_drag.b), std::bit_cast<std::uint64_t>(t.drag(p))) << p;
+  }
+  // Forced on tables that do not share: the pitch read at the flaps' cell and fraction is wrong.
+  EXPECT_NE(t(fdm::AeroAngles{0.3, 0.0}, all).pitch, t(fdm::AeroAngles{0.3, 0.0}).pitch);
 }
 
 // The 3x3 inverse from the Cholesky factor against Eigen's LLT::solve of the identity, which the

@@ -51,6 +51,14 @@ class Coefficient {
   bool empty() const { return !table_.has_value(); }
   /// The last breakpoint (0 when empty): beyond it the coefficient holds its end value.
   double last_breakpoint() const { return table_ ? table_->x().values().back() : 0.0; }
+  /// Whether both are tables on the same breakpoints: then one search serves both (at()).
+  bool same_breakpoints(const Coefficient& o) const {
+    return table_ && o.table_ && table_->x().values() == o.table_->x().values();
+  }
+  /// The cell of x among the breakpoints, and the value in a cell found on the same breakpoints
+  /// (operator()(x) is at(locate(x))). Not for an empty coefficient.
+  Breakpoints::Cell locate(double x) const { return table_->x().locate(x); }
+  double at(Breakpoints::Cell cell) const { return table_->at(cell); }
 
  private:
   std::optional<Table1D> table_;
@@ -62,12 +70,42 @@ struct Coefficients {
   double roll = 0.0, pitch = 0.0, yaw = 0.0;  // C_l, C_m, C_n
 };
 
+/// Three coefficients of one variable (a surface's of alpha, of beta, of its flap deflection),
+/// with one breakpoint search for the three when their tables share their breakpoints.
+struct CoefficientTriple {
+  const Coefficient &a, &b, &c;
+  /// All three are tables on the same breakpoints (worked out once, by the component).
+  static bool shared(const Coefficient& a, const Coefficient& b, const Coefficient& c) {
+    return a.same_breakpoints(b) && a.same_breakpoints(c);
+  }
+  struct Values {
+    double a, b, c;
+  };
+  // Always inline (GCC declines at -O3, and the call costs what the shared search saves).
+  [[gnu::always_inline]] Values operator()(double x, bool one_search) const {
+    if (!one_search) return {a(x), b(x), c(x)};
+    const Breakpoints::Cell cell = a.locate(x);
+    return {a.at(cell), b.at(cell), c.at(cell)};
+  }
+};
+
 /// The basic coefficient tables of a surface or body: C_L, C_D, C_m of alpha and C_Y, C_l, C_n of
 /// beta [rad].
 struct AngleTables {
   Coefficient lift, drag, pitch;      // of alpha
   Coefficient side_force, roll, yaw;  // of beta
-  Coefficients operator()(const AeroAngles& a) const;
+  Coefficients operator()(const AeroAngles& a) const { return (*this)(a, {}); }
+  /// Whether the three tables of alpha, and those of beta, share their breakpoints: then one
+  /// search serves the three (the same cells, so the same numbers). A component works it out
+  /// once, for its own tables.
+  struct SharedSearches {
+    bool alpha = false, beta = false;
+  };
+  SharedSearches shared_searches() const {
+    return {CoefficientTriple::shared(lift, drag, pitch), CoefficientTriple::shared(side_force, roll, yaw)};
+  }
+  /// The same as operator()(a), given these tables' shared_searches().
+  Coefficients operator()(const AeroAngles& a, SharedSearches shared) const;
   /// The flow's angles that these tables read; an angle that no table reads is left 0.
   AeroAngles angles_read(const LocalFlow& flow) const;
 };

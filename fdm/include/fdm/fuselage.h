@@ -25,6 +25,7 @@ class Fuselage final : public ForceModel {
 
  private:
   FuselageData d_;
+  AngleTables::SharedSearches shared_;  // of d_.tables
 };
 
 }  // namespace fdm

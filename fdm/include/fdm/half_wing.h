@@ -77,6 +77,8 @@ class HalfWing final : public ForceModel {
   double centre_distance_m_ = 0.0;    // |r_AC|
   double ground_effect_reach_m_ = 0.0;  // the height above which the factors hold their end values
   GroundEffectFactors far_factors_;     // ground_effect(+inf): out of reach, the tables' end values
+  AngleTables::SharedSearches shared_;  // of d_.tables
+  bool flaps_one_search_ = false;       // the three flap tables share their breakpoints
 };
 
 }  // namespace fdm

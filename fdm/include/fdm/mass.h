@@ -58,6 +58,8 @@ struct MassSums {
   Eigen::Matrix3d inertia_kgm2 = Eigen::Matrix3d::Zero();  // about the body origin
   void add(const MassElement& e);
   void add_point_mass(double mass_kg, const Eigen::Vector3d& cm_body_m);
+  /// The same with [r]x^2 = skew(r) * skew(r) already worked out (a fuel tank's, once per step).
+  void add_point_mass(double mass_kg, const Eigen::Vector3d& cm_body_m, const Eigen::Matrix3d& skew_r_squared);
   MassProperties properties() const { return MassProperties::from_sums(mass_kg, first_moment_kgm, inertia_kgm2); }
   MassProperties properties_unchecked() const {
     return MassProperties::from_sums_unchecked(mass_kg, first_moment_kgm, inertia_kgm2);

@@ -109,6 +109,7 @@ class Vehicle {
   std::string name_;
   std::vector<MassElement> mass_elements_;
   std::vector<FuelTank> tanks_;
+  std::vector<Eigen::Matrix3d> tank_skew2_;  // skew(r) * skew(r) of each tank's centre, for mass_with_fuel
   std::vector<Station> stations_;
   LoadLimits load_limits_;
   MassSums dry_;  // the elements and the stations, without the fuel
