@@ -2,14 +2,20 @@
 // its inflow iteration and flapping, the tail rotor, the drive with governor and clutch, fuselage,
 // two stabilizers and four skid contacts) plus the once-per-step updates, in hover and in cruise.
 // The helicopter is not stable hands-off: the run is reset every 2 s of flight to stay near trim.
+// Then the main rotor's evaluation and its inflow solution alone, in the conditions of that cruise:
+// their times against their instruction counts show how far the rotor is bound by latency.
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <memory>
+#include <numbers>
 
+#include "fdm/main_rotor.h"
 #include "fdm/simulation.h"
 #include "fdm/trim.h"
 #include "fdm/units.h"
 #include "fdm/vehicle_reader.h"
+#include "../tests/fdm/r44_main_rotor.h"  // the R44's main rotor alone, as the tests build it
 
 namespace {
 
@@ -41,5 +47,54 @@ BENCHMARK(BM_R44_Step_Hover);
 
 void BM_R44_Step_Cruise(benchmark::State& state) { step_trimmed(state, 100.0 * fdm::units::kt_mps); }
 BENCHMARK(BM_R44_Step_Cruise);
+
+// The flight conditions of 1024 steps of the trimmed 100 kt cruise (reset every 400 steps).
+using CruiseConditions = std::array<fdm::FlightConditions, 1024>;
+const CruiseConditions& cruise_conditions() {
+  static const auto conditions = [] {
+    fdm::Environment env;
+    env.terrain = nullptr;
+    fdm::TrimTarget t;
+    t.position.height_m = 300.0;
+    t.tas_mps = 100.0 * fdm::units::kt_mps;
+    t.climb_mps = 0.0;
+    const fdm::TrimResult trimmed = fdm::trim(*r44(), env, t);
+    fdm::Simulation sim(r44(), env, trimmed.initial, 0.005);
+    auto all = std::make_unique<CruiseConditions>();
+    for (std::size_t i = 0; i < all->size(); ++i) {
+      if (i % 400 == 0) sim.reset();
+      sim.step(trimmed.controls);
+      (*all)[i] = sim.conditions();
+    }
+    return all;
+  }();
+  return *conditions;
+}
+
+constexpr double kOmega = 1.02 * 2.0 * std::numbers::pi * 400.0 / 60.0;  // 102 % of 400 rpm
+
+void BM_R44_MainRotor_Cruise(benchmark::State& state) {
+  const fdm::MainRotor rotor(fdm::test_vehicles::r44_main_rotor());
+  const CruiseConditions& c = cruise_conditions();
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(rotor.evaluate(c[i++ & 1023], kOmega));
+}
+BENCHMARK(BM_R44_MainRotor_Cruise);
+
+void BM_R44_InflowSolution_Cruise(benchmark::State& state) {
+  const fdm::MainRotor rotor(fdm::test_vehicles::r44_main_rotor());
+  const fdm::rotor::BladeParameters b =
+      fdm::rotor::blade_parameters(rotor.parameters().blades, rotor.parameters().rotation);
+  std::array<fdm::rotor::BladeInputs, 1024> in;
+  for (std::size_t k = 0; k < in.size(); ++k) {  // each step's advance ratios and collective
+    const fdm::FlightConditions& c = cruise_conditions()[k];
+    const fdm::MainRotorOutput o = rotor.evaluate(c, kOmega);
+    in[k].theta_0_rad = rotor.root_pitch_rad(c.controls.collective);
+    in[k].mu = o.mu, in[k].mu_z = o.mu_z;
+  }
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(fdm::rotor::solve_thrust_and_inflow(b, in[i++ & 1023]));
+}
+BENCHMARK(BM_R44_InflowSolution_Cruise);
 
 }  // namespace

@@ -11,32 +11,15 @@
 
 #include "fdm/blade_element.h"
 #include "fdm/main_rotor.h"
+#include "r44_main_rotor.h"
 
 namespace fdm {
 namespace {
 
-MainRotorParameters r44_like(rotor::Rotation r) {
-  MainRotorParameters p;  // the R44's main rotor (data/aircraft/r44/aircraft.xml)
-  p.rotation = r;
-  p.hub_body_m = Eigen::Vector3d(-0.05, 0.0, -1.75);
-  p.blades.radius_m = 5.029;
-  p.blades.count = 2;
-  p.blades.chord_m = 0.254;
-  p.blades.twist_rad = -6.0 * std::numbers::pi / 180.0;
-  p.blades.drag_0 = 0.0087, p.blades.drag_1 = -0.0216, p.blades.drag_2 = 0.4;
-  p.blades.induced_power_factor = 1.15;
-  p.blade_flap_inertia_kgm2 = 228.0;
-  p.blade_first_moment_kgm = 68.0;
-  p.collective_min_rad = 3.0 * std::numbers::pi / 180.0;
-  p.collective_max_rad = 14.0 * std::numbers::pi / 180.0;
-  p.cyclic_forward_rad = p.cyclic_aft_rad = p.cyclic_left_rad = p.cyclic_right_rad = 0.12;
-  return p;
-}
-
 class RotorPower : public ::testing::TestWithParam<rotor::Rotation> {};
 
 TEST_P(RotorPower, ShaftPowerIsInducedProfileAndPropulsive) {
-  const MainRotor rotor(r44_like(GetParam()));
+  const MainRotor rotor(test_vehicles::r44_main_rotor(GetParam()));
   const rotor::BladeParameters b = rotor::blade_parameters(rotor.parameters().blades, GetParam());
   const double omega = 42.73, rho = 1.225;  // 102 %
   for (double speed : {20.0, 40.0, 56.6, 67.0}) {
