@@ -99,9 +99,9 @@ inline Breakpoints::Cell Breakpoints::locate(double x) const {
   if (indexed()) {
     i = first_cell_[bin(x)];
     while (v[i + 1] <= x) ++i;
-  } else {
+  } else if (n > 2) {
     i = search(x);
-  }
+  }  // two breakpoints: the one cell, 0 (x is inside it here)
   return {i, (x - v[i]) / (v[i + 1] - v[i])};
 }
 
