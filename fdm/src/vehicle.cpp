@@ -100,32 +100,23 @@ ForcesMoments Vehicle::forces(const FlightConditions& c) const {
 ForcesMoments Vehicle::forces(const FlightConditions& c, const ComponentStates& x, std::span<const double> d,
                               ComponentStates& x_dot) const {
   x_dot.setZero(static_cast<Eigen::Index>(continuous_count_));
-  // Each model's slices by pointer and count (what subspan(offset, count) gives, without its
-  // dynamic-extent test), and the loop's bound held in a local: the virtual calls would make the
-  // compiler reload it from the vector on every pass. This loop runs ten times per evaluation.
-  const double* xs = x.data();
-  const double* ds = d.data();
-  double* xd = x_dot.data();
+  // The loop's bounds and arrays in locals: the virtual calls would make the compiler reload them
+  // from the vectors on every pass. This loop runs ten times per evaluation.
   const std::size_t models = force_models_.size();
   const std::shared_ptr<const ForceModel>* model = force_models_.data();
   const Slice* slice = slices_.data();
   ForcesMoments total;
-  for (std::size_t i = 0; i < models; ++i) {
-    const Slice& s = slice[i];
-    total += model[i]->compute_with_state(c, {xs + s.continuous_offset, s.continuous_count},
-                                          {ds + s.discrete_offset, s.discrete_count},
-                                          {xd + s.continuous_offset, s.continuous_count});
-  }
+  for (std::size_t i = 0; i < models; ++i)
+    total += model[i]->compute_with_state(c, continuous_of(slice[i], x.data()), discrete_of(slice[i], d.data()),
+                                          continuous_of(slice[i], x_dot.data()));
   return total;
 }
 
 void Vehicle::update(const FlightConditions& c, const ComponentStates& x, std::span<double> d, double dt_s) const {
-  const std::span<const double> xs(x.data(), static_cast<std::size_t>(x.size()));
-  for (std::size_t i = 0; i < force_models_.size(); ++i) {
-    const Slice& s = slices_[i];
-    force_models_[i]->update(c, xs.subspan(s.continuous_offset, s.continuous_count),
-                             d.subspan(s.discrete_offset, s.discrete_count), dt_s);
-  }
+  const std::size_t models = force_models_.size();
+  const Slice* slice = slices_.data();
+  for (std::size_t i = 0; i < models; ++i)
+    force_models_[i]->update(c, continuous_of(slice[i], x.data()), discrete_of(slice[i], d.data()), dt_s);
 }
 
 void Vehicle::actuate(const Controls& pilot, std::span<double> discrete, double dt_s) const {
@@ -156,13 +147,11 @@ ComponentReadings Vehicle::read(const FlightConditions& c, const ComponentStates
 }
 
 double Vehicle::fuel_flow_kg_s(const FlightConditions& c, const ComponentStates& x, std::span<const double> d) const {
-  const std::span<const double> xs(x.data(), static_cast<std::size_t>(x.size()));
   double total = 0.0;  // summed in the components' order, as read() does
-  for (std::size_t i = 0; i < force_models_.size(); ++i) {
-    const Slice& s = slices_[i];
-    total += force_models_[i]->fuel_flow_kg_s(c, xs.subspan(s.continuous_offset, s.continuous_count),
-                                              d.subspan(s.discrete_offset, s.discrete_count));
-  }
+  const std::size_t models = force_models_.size();
+  const Slice* slice = slices_.data();
+  for (std::size_t i = 0; i < models; ++i)
+    total += force_models_[i]->fuel_flow_kg_s(c, continuous_of(slice[i], x.data()), discrete_of(slice[i], d.data()));
   return total;
 }
 

@@ -129,6 +129,16 @@ class Vehicle {
     std::size_t continuous_offset, continuous_count, discrete_offset, discrete_count;
   };
   std::vector<Slice> slices_;
+  // A model's slices of the vehicle's state vectors, by pointer and count: what subspan(offset,
+  // count) gives, without its dynamic-extent test (the hot loops take them ten times per evaluation).
+  template <class T>
+  static std::span<T> continuous_of(const Slice& s, T* x) {
+    return {x + s.continuous_offset, s.continuous_count};
+  }
+  template <class T>
+  static std::span<T> discrete_of(const Slice& s, T* d) {
+    return {d + s.discrete_offset, s.discrete_count};
+  }
   std::size_t continuous_count_ = 0, discrete_count_ = 0;
 };
 
