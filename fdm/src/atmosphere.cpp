@@ -63,9 +63,10 @@ AtmosphereState Atmosphere::at_geometric(double z) const {
 
 AtmosphereState Atmosphere::at_geopotential(double h) const {
   h = std::min(h, geopotential_from_geometric(kMaxGeometricAltitude_m));
-  // Layers are few; the last one whose base is below h (the first for h below sea level).
-  std::size_t i = kLayers.size() - 1;
-  while (i > 0 && h < kLayers[i].base_geopotential_m) --i;
+  // Layers are few; the last one whose base is below h (the first for h below sea level), found
+  // from the bottom: aircraft fly in the first one or two (a NaN h gives NaN in any layer).
+  std::size_t i = 0;
+  while (i + 1 < kLayers.size() && h >= kLayers[i + 1].base_geopotential_m) ++i;
   const Layer& l = kLayers[i];
   const double t_std = l.base_temperature_K + l.lapse_K_per_m * (h - l.base_geopotential_m);
   AtmosphereState s;
