@@ -42,17 +42,17 @@ void BM_C172_Step_Cruise_FuelFrozen(benchmark::State& state) {
 }
 BENCHMARK(BM_C172_Step_Cruise_FuelFrozen);
 
-// At rest on its three wheels with the parking brake set: every step computes three contacts
-// and their stick-slip friction.
+// At rest on its three wheels with the parking brake set (the runway scenario: a ground start on
+// runway 09 of the default airfield, engine stopped): every step computes three contacts on the
+// airfield's terrain and their stick-slip friction. Until 2026-12-21 this started from a height of
+// 0.9 m on flat ground, which put the wheels 0.6 m into it: the gear threw the aircraft up, it
+// tumbled, fell through the ground and went NaN after about 5 s, so the figures measured before
+// then are of that flight, not of an aircraft at rest.
 void BM_C172_Step_OnTheGround(benchmark::State& state) {
-  fdm::InitialConditions ic;
-  ic.position.height_m = 0.9;  // wheels a few centimetres above the runway: it settles at once
-  ic.airspeed_mps = 0.0;
-  fdm::Simulation sim(c172(), fdm::Environment{}, ic, 0.002);
-  fdm::Controls c;
-  c.parking_brake = true;
-  for (int i = 0; i < 5000; ++i) sim.step(c);  // settled
-  for (auto _ : state) sim.step(c);
+  const fdm::Scenario sc = fdm::load_scenario(FLIGHTSIM_DATA_DIR "/scenarios/c172/runway.xml");
+  fdm::Simulation sim(c172(), sc.environment(), sc.initial, sc.step_s);
+  for (auto _ : state) sim.step(sc.controls);
+  if (!sim.state().pos_ecef_m.allFinite()) state.SkipWithError("the braked C172 did not stay at rest");
   benchmark::DoNotOptimize(sim.state().pos_ecef_m);
 }
 BENCHMARK(BM_C172_Step_OnTheGround);

@@ -35,20 +35,12 @@ std::shared_ptr<const fdm::Vehicle> load(const char* name) {
 
 // The same starts as bench_c172.cpp and bench_r44.cpp.
 int run(const char* which, int steps) {
-  if (std::strcmp(which, "c172_cruise") == 0) {
-    const fdm::Scenario sc = fdm::load_scenario(FLIGHTSIM_DATA_DIR "/scenarios/c172/cruise.xml");
+  if (std::strcmp(which, "c172_cruise") == 0 || std::strcmp(which, "c172_ground") == 0) {
+    const char* file = std::strcmp(which, "c172_cruise") == 0 ? FLIGHTSIM_DATA_DIR "/scenarios/c172/cruise.xml"
+                                                               : FLIGHTSIM_DATA_DIR "/scenarios/c172/runway.xml";
+    const fdm::Scenario sc = fdm::load_scenario(file);
     fdm::Simulation sim(load("c172"), sc.environment(), sc.initial, sc.step_s);
     for (int i = 0; i < steps; ++i) sim.step(sc.controls);
-    return print_state(which, steps, sim.state());
-  }
-  if (std::strcmp(which, "c172_ground") == 0) {
-    fdm::InitialConditions ic;
-    ic.position.height_m = 0.9;
-    ic.airspeed_mps = 0.0;
-    fdm::Simulation sim(load("c172"), fdm::Environment{}, ic, 0.002);
-    fdm::Controls c;
-    c.parking_brake = true;
-    for (int i = 0; i < steps; ++i) sim.step(c);
     return print_state(which, steps, sim.state());
   }
   const bool hover = std::strcmp(which, "r44_hover") == 0;
