@@ -1,8 +1,6 @@
 #include "fdm/rotor_frames.h"
 
-#include <bit>
 #include <cmath>
-#include <cstdint>
 
 namespace fdm::rotor {
 
@@ -21,32 +19,8 @@ Eigen::Matrix3d control_from_rotor(double back, double right) {
   return roll * pitch;
 }
 
-namespace {
-
-// The sines and cosines of the swashplate's tilts, remembered for the last tilts asked for on this
-// thread. The cyclic is an input of the step, so three of a step's four evaluations ask for the
-// same tilts again. A memo of std::sin and std::cos keyed by the angles' bits: what it gives is
-// what they give, whatever was asked before, so the derivative stays a pure function; one per
-// thread, so simulations on different threads share nothing.
-struct TiltTrig {
-  bool valid = false;
-  std::uint64_t back_bits = 0, right_bits = 0;
-  double cb = 1.0, sb = 0.0, cr = 1.0, sr = 0.0;
-};
-
-const TiltTrig& tilt_trig(double back, double right) {
-  thread_local TiltTrig memo;
-  const auto back_bits = std::bit_cast<std::uint64_t>(back), right_bits = std::bit_cast<std::uint64_t>(right);
-  if (!memo.valid || memo.back_bits != back_bits || memo.right_bits != right_bits)
-    memo = {true, back_bits, right_bits, std::cos(back), std::sin(back), std::cos(right), std::sin(right)};
-  return memo;
-}
-
-}  // namespace
-
 Eigen::Matrix3d control_from_body(double back, double right, const Eigen::Matrix3d& r) {
-  const TiltTrig& trig = tilt_trig(back, right);
-  const double cb = trig.cb, sb = trig.sb, cr = trig.cr, sr = trig.sr;
+  const double cb = std::cos(back), sb = std::sin(back), cr = std::cos(right), sr = std::sin(right);
   // control_from_rotor's rows: roll * pitch with its zeros and ones multiplied out.
   const double c[3][3] = {{cb, 0.0, -sb}, {sr * sb, cr, sr * cb}, {cr * sb, -sr, cr * cb}};
   Eigen::Matrix3d t;

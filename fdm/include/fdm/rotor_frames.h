@@ -20,9 +20,7 @@ Eigen::Matrix3d control_from_rotor(double back_rad, double right_rad);
 /// form (a turn about y), written out: the products by the two matrices' zeros and ones are left
 /// out and no other term is, so each entry is the product's to the bit (the terms dropped are
 /// zeros, which change no sum; test RotorFrames.TheWrittenOutFramesAreEigensProducts). This is the
-/// swashplate's frame from body axes, once per evaluation (two 3x3 products fewer). The tilts'
-/// sines and cosines come from a per-thread memo of the last tilts (the cyclic holds still through
-/// a step): the same numbers as std::sin and std::cos, two sincos calls fewer per evaluation.
+/// swashplate's frame from body axes, once per evaluation (two 3x3 products fewer).
 Eigen::Matrix3d control_from_body(double back_rad, double right_rad, const Eigen::Matrix3d& rotor_from_body);
 /// T(beta) of (2.46) about z by the wind azimuth: x into the relative wind.
 Eigen::Matrix3d wind_from_control(double wind_azimuth_rad);
