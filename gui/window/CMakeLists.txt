@@ -1,4 +1,4 @@
-# The desktop window (docs/window.md): the OSG scene in a QOpenGLWidget (GLX through Qt's xcb
+# The desktop window (docs/window.md): the OSG scene in a QOpenGLWindow (GLX through Qt's xcb
 # platform, never OSMesa: nothing here may link PkgConfig::OSMESA, see the platform notes), the
 # instrument panel and live plots (gui/instruments), the controls dialog (gui/controls), menus,
 # the replay bar and the status bar, around an FDM runtime or a recording's player.

@@ -1,7 +1,7 @@
 # Window tests (label "window"), built with the scene (not under the tsan preset).
 #  window_core_tests: the window's command lines, flight setups as scenario files (read back by
 #    the FDM's own reader), the hand-over of the start's controls, the status texts. No Qt, no X.
-#  window_tests: the main window itself. A QOpenGLWidget needs Qt's xcb platform (it crashes on
+#  window_tests: the main window itself. Its GL view needs Qt's xcb platform (a GL widget crashes on
 #    offscreen: platform notes section 4), so ctest runs the program, also for test discovery,
 #    through xvfb.sh (xvfb-run at 1280x720x24); without xcb the tests skip.
 add_executable(window_core_tests test_window_core.cpp test_units.cpp)

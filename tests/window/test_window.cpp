@@ -68,7 +68,7 @@ TEST_F(WindowTest, FliesTenSecondsWithAVirtualJoystickAndTheScreenshotShowsScene
 
   // The window as the user sees it: sky above, ground below, a panel full of detail.
   ASSERT_TRUE(wait_until([&] { return w.scene_view()->frames() > 5; }, 5000));
-  const QImage img = w.grab().toImage();
+  const QImage img = w.screenshot();
   img.save("window_c172_final.png");  // in the build folder, to look at
   const QRect view = in_window(w.scene_view(), &w);
   const QRect top(view.left(), view.top(), view.width(), view.height() / 5);

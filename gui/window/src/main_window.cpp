@@ -12,6 +12,7 @@
 #include <QKeyEvent>
 #include <QLabel>
 #include <QMessageBox>
+#include <QPainter>
 #include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
@@ -467,6 +468,16 @@ void MainWindow::set_units(Units u) {
   if (const fdm::rt::SnapshotSource* src = source()) air_label_->setText(QString::fromStdString(air_data_text(src->snapshot(), u)));
 }
 
+QImage MainWindow::screenshot() {
+  QImage img = grab().toImage();
+  const QImage frame = view_->grab_frame();
+  if (!frame.isNull()) {
+    QPainter p(&img);
+    p.drawImage(QRect(view_->mapTo(this, QPoint(0, 0)), view_->size()), frame);
+  }
+  return img;
+}
+
 void MainWindow::finish_benchmark() {
   const double t = wall_.elapsed() * 1e-3 - bench_t0_;
   const std::uint64_t frames = view_->frames() - bench_frames0_;
@@ -492,7 +503,7 @@ void MainWindow::finish_benchmark() {
                 static_cast<unsigned long long>(tm.dropped_steps));
   }
   if (options_.screenshot) {
-    const bool saved = grab().save(QString::fromStdString(options_.screenshot->string()), "PNG");
+    const bool saved = screenshot().save(QString::fromStdString(options_.screenshot->string()), "PNG");
     std::printf("screenshot %s%s\n", options_.screenshot->c_str(), saved ? "" : ": could not be written");
   }
   std::fflush(stdout);

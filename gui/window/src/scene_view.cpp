@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include <QCoreApplication>
 #include <QMouseEvent>
+#include <QOpenGLWindow>
 #include <QPainter>
+#include <QVBoxLayout>
 #include <QWheelEvent>
 #include <osgViewer/Viewer>
 
@@ -23,9 +26,41 @@ scene::SceneOptions scene_options() {
 
 }  // namespace
 
-SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent), scene_(std::make_unique<scene::Scene>(scene_options())) {
+// The native window the view draws in. Its mouse and key events go on to the SceneView widget:
+// its own handlers, and the main window's key filter, which looks at widgets only.
+class SceneView::Surface : public QOpenGLWindow {
+ public:
+  explicit Surface(SceneView& view) : view_(view) {}
+
+ protected:
+  void initializeGL() override { view_.initialize_gl(); }
+  void resizeGL(int w, int h) override { view_.resize_gl(w, h); }
+  void paintGL() override { view_.paint_gl(); }
+  bool event(QEvent* e) override {
+    switch (e->type()) {
+      case QEvent::MouseButtonPress:
+      case QEvent::MouseButtonRelease:
+      case QEvent::MouseMove:
+      case QEvent::Wheel:
+      case QEvent::KeyPress:
+      case QEvent::KeyRelease: return QCoreApplication::sendEvent(&view_, e);
+      default: return QOpenGLWindow::event(e);
+    }
+  }
+
+ private:
+  SceneView& view_;
+};
+
+SceneView::SceneView(QWidget* parent)
+    : QWidget(parent), surface_(new Surface(*this)), scene_(std::make_unique<scene::Scene>(scene_options())) {
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(320, 180);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  QWidget* container = QWidget::createWindowContainer(surface_, this);  // takes the window
+  container->setFocusPolicy(Qt::StrongFocus);
+  layout->addWidget(container);
   viewer_ = new osgViewer::Viewer;
   viewer_->setThreadingModel(osgViewer::Viewer::SingleThreaded);  // Qt owns the context and the thread
   window_ = viewer_->setUpViewerAsEmbeddedInWindow(0, 0, 640, 360);
@@ -34,62 +69,73 @@ SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent), scene_(std::make_
   osg::Camera* cam = viewer_->getCamera();
   cam->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
   cam->setClearColor(osg::Vec4(0, 0, 0, 1));
+  cam->setDrawBuffer(GL_BACK);  // the window's own double-buffered surface, no FBO of Qt's
+  cam->setReadBuffer(GL_BACK);
   viewer_->setSceneData(scene_->root());
 }
 
 SceneView::~SceneView() {
-  makeCurrent();  // GL objects are freed in their own context
+  surface_->makeCurrent();  // GL objects are freed in their own context (a no-op if never shown)
   viewer_ = nullptr;
   window_ = nullptr;
   scene_.reset();
-  doneCurrent();
+  surface_->doneCurrent();
+}
+
+void SceneView::request_frame() { surface_->update(); }
+
+QImage SceneView::grab_frame() {
+  if (!surface_->isValid()) return {};
+  surface_->makeCurrent();
+  paint_gl();
+  return surface_->grabFramebuffer();  // the back buffer just drawn
 }
 
 void SceneView::show_snapshot(const fdm::rt::Snapshot& s) {
   snapshot_ = s;
-  update();
+  request_frame();
 }
 
 void SceneView::set_view(scene::View v) {
   if (v == request_.view) return;
   request_.view = v;
   emit view_changed(v);
-  update();
+  request_frame();
 }
 
 void SceneView::hat_pan(int x, int y, double dt_s) {
   if (request_.view != scene::View::Cockpit || (x == 0 && y == 0)) return;
   scene::hat_pan(request_.view_parameters, x, y, dt_s);
-  update();
+  request_frame();
 }
 
 void SceneView::set_terrain(const fdm::HeightfieldParameters& terrain) {
   if (scene_->terrain().parameters() == terrain) return;  // the generator's inputs, the airfield's paving too
   scene::SceneOptions o = scene_options();
   o.terrain = terrain;
-  makeCurrent();  // the old scene's GL objects are freed in their context (a no-op before the first show)
+  surface_->makeCurrent();  // the old scene's GL objects are freed in their context (a no-op before the first show)
   auto next = std::make_unique<scene::Scene>(o);
   viewer_->setSceneData(next->root());
   scene_ = std::move(next);
-  doneCurrent();
+  surface_->doneCurrent();
   checked_ = false;  // the new scene's shaders are checked at its first frame
-  update();
+  request_frame();
 }
 
 void SceneView::set_aircraft(const std::filesystem::path& aircraft_dir) {
   scene_->set_aircraft(aircraft_dir);
   checked_ = false;  // a new model may bring new shader variants (the rotor's disc)
-  update();
+  request_frame();
 }
 
 void SceneView::set_hud(bool on) {
   hud_ = on;
-  update();
+  request_frame();
 }
 
 void SceneView::set_units(Units u) {
   units_ = u;
-  update();
+  request_frame();
 }
 
 void SceneView::set_time_of_day(int day_of_year, double local_time_h) {
@@ -97,10 +143,10 @@ void SceneView::set_time_of_day(int day_of_year, double local_time_h) {
   start_time_h_ = local_time_h;
 }
 
-void SceneView::initializeGL() { viewer_->realize(); }
+void SceneView::initialize_gl() { viewer_->realize(); }
 
-void SceneView::resizeGL(int w, int h) {
-  const qreal r = devicePixelRatioF();
+void SceneView::resize_gl(int w, int h) {
+  const qreal r = surface_->devicePixelRatio();
   const int pw = static_cast<int>(w * r), ph = static_cast<int>(h * r);
   window_->resized(0, 0, pw, ph);
   window_->getEventQueue()->windowResize(0, 0, pw, ph);
@@ -108,8 +154,8 @@ void SceneView::resizeGL(int w, int h) {
   request_.aspect = ph > 0 ? static_cast<double>(pw) / ph : 1.0;
 }
 
-void SceneView::paintGL() {
-  window_->setDefaultFboId(defaultFramebufferObject());  // RTT passes must come back to Qt's FBO
+void SceneView::paint_gl() {
+  window_->setDefaultFboId(surface_->defaultFramebufferObject());  // RTT passes must come back to it
   request_.local_time_h = std::fmod(start_time_h_ + snapshot_.time_s / 3600.0, 24.0);
   if (!checked_) prepare_shaders();
   const scene::FrameCamera fc = scene_->update(snapshot_, request_);
@@ -120,7 +166,7 @@ void SceneView::paintGL() {
   cam->setLODScale(fc.lod_scale);  // the tower's zoom must not magnify a coarse terrain level
   viewer_->frame(snapshot_.time_s);
   ++frames_;
-  if (hud_) draw_hud();
+  if (hud_) draw_hud(*surface_);
 }
 
 // Once per scene and aircraft, before their first frame: the shaders' errors are found (and
@@ -137,17 +183,17 @@ void SceneView::prepare_shaders() {
 }
 
 // Green flight data over the view: airspeed, altitude, heading, climb, and a horizon line.
-void SceneView::draw_hud() {
+void SceneView::draw_hud(QPaintDevice& device) {
   const fdm::InstrumentData& in = snapshot_.instruments;
-  QPainter p(this);
+  QPainter p(&device);
   p.setRenderHint(QPainter::Antialiasing);
   const QColor green(60, 255, 90);
   p.setPen(QPen(green, 2));
   QFont f = p.font();
-  f.setPixelSize(std::max(12, height() / 30));
+  f.setPixelSize(std::max(12, device.height() / 30));
   f.setBold(true);
   p.setFont(f);
-  const int w = width(), h = height();
+  const int w = device.width(), h = device.height();
   auto text = [](Shown v, int digits = 0) { return QString("%1 %2").arg(v.value, 0, 'f', digits).arg(v.unit); };
   p.drawText(QRect(w / 2 - 300, h / 2 - 20, 160, 40), Qt::AlignRight | Qt::AlignVCenter,
              text(speed(in.indicated_airspeed_mps, units_)));
@@ -184,7 +230,7 @@ void SceneView::mouseMoveEvent(QMouseEvent* e) {
     v.orbit_azimuth_deg = std::fmod(v.orbit_azimuth_deg + d.x() * 0.4 + 360.0, 360.0);
     v.orbit_elevation_deg = std::clamp(v.orbit_elevation_deg + d.y() * 0.3, -5.0, 85.0);
   }
-  update();
+  request_frame();
 }
 
 void SceneView::wheelEvent(QWheelEvent* e) {
@@ -192,7 +238,7 @@ void SceneView::wheelEvent(QWheelEvent* e) {
   scene::ViewParameters& v = request_.view_parameters;
   v.orbit_distance_m = std::clamp(v.orbit_distance_m * f, 8.0, 500.0);
   v.chase_distance_m = std::clamp(v.chase_distance_m * f, 8.0, 200.0);
-  update();
+  request_frame();
 }
 
 }  // namespace flightsim::window

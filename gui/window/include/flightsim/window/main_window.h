@@ -8,6 +8,7 @@
 #include <optional>
 
 #include <QElapsedTimer>
+#include <QImage>
 #include <QMainWindow>
 
 #include "fdm/record/player.h"
@@ -57,6 +58,9 @@ class MainWindow : public QMainWindow {
   QMessageBox* fault_box() const { return fault_box_; }
   /// The menu action of this object name (e.g. "action_reset"), or null.
   QAction* action(const char* name) const;
+  /// The window as it is on the screen: its widgets with the view's frame drawn in (QWidget::grab
+  /// leaves the view's native window out).
+  QImage screenshot();
   /// Frames drawn per second of wall time, over the last status update (4 a second).
   double frame_rate() const { return fps_; }
   /// View > Units: the status bar's air data and the HUD (saved with the settings).

@@ -1,14 +1,18 @@
 #pragma once
-// The 3-D view: a QOpenGLWidget hosting an embedded osgViewer that draws the Scene (gui/scene)
-// for the latest snapshot, with an optional head-up display painted over it. Qt owns the GL
-// context and the thread (SingleThreaded viewer; platform notes section 4). The mouse turns the
-// head in the cockpit and moves the camera round the aircraft in the orbit view; the wheel moves
-// the chase and orbit cameras in and out.
+// The 3-D view: an embedded osgViewer that draws the Scene (gui/scene) for the latest snapshot,
+// with an optional head-up display painted over it, in a QOpenGLWindow (a native child window in
+// QWidget::createWindowContainer). Not a QOpenGLWidget: under llvmpipe, composing a
+// QOpenGLWidget's window costs 17-20 ms of CPU per frame (docs/performance.md, "The window's
+// composition"); a native window swaps its own pixels. Qt owns the GL context and the thread
+// (SingleThreaded viewer; platform notes section 4). The mouse turns the head in the cockpit and
+// moves the camera round the aircraft in the orbit view; the wheel moves the chase and orbit
+// cameras in and out.
 #include <cstdint>
 #include <filesystem>
 #include <memory>
 
-#include <QOpenGLWidget>
+#include <QImage>
+#include <QWidget>
 #include <QPoint>
 #include <osg/ref_ptr>
 
@@ -23,7 +27,7 @@ class GraphicsWindowEmbedded;
 
 namespace flightsim::window {
 
-class SceneView : public QOpenGLWidget {
+class SceneView : public QWidget {
   Q_OBJECT
 
  public:
@@ -58,22 +62,31 @@ class SceneView : public QOpenGLWidget {
   const scene::Scene& scene() const { return *scene_; }
   /// Empty, or the scene's shader error found at the first frame.
   const QString& gl_error() const { return gl_error_; }
+  /// A frame drawn now and read back (the view's pixels for a window screenshot: QWidget::grab
+  /// does not see a native child window's). Null before the view is first shown.
+  QImage grab_frame();
 
  signals:
   void view_changed(flightsim::scene::View v);
 
  protected:
-  void initializeGL() override;
-  void resizeGL(int w, int h) override;
-  void paintGL() override;
+  // The native window's mouse and keys are sent on to this widget (Surface), so that they reach
+  // these handlers and the main window's key filter as a QOpenGLWidget's did.
   void mousePressEvent(QMouseEvent* e) override;
   void mouseMoveEvent(QMouseEvent* e) override;
   void wheelEvent(QWheelEvent* e) override;
 
  private:
+  class Surface;
+  friend class Surface;
+  void initialize_gl();
+  void resize_gl(int w, int h);
+  void paint_gl();
+  void request_frame();
   void prepare_shaders();
-  void draw_hud();
+  void draw_hud(QPaintDevice& device);
 
+  Surface* surface_;  // owned by its container, a child of this widget
   std::unique_ptr<scene::Scene> scene_;
   osg::ref_ptr<osgViewer::Viewer> viewer_;
   osg::ref_ptr<osgViewer::GraphicsWindowEmbedded> window_;
