@@ -11,7 +11,8 @@ gtest_discover_tests(window_core_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS
 find_package(Qt6 REQUIRED COMPONENTS Test)
 find_package(SDL2 REQUIRED)
 add_executable(window_tests test_window.cpp test_window_replay.cpp test_window_settings.cpp test_new_flight_dialog.cpp
-                            test_window_keys.cpp test_window_mouse.cpp test_window_terrain.cpp window_fixture.cpp)
+                            test_window_keys.cpp test_window_mouse.cpp test_window_native.cpp test_window_terrain.cpp
+                            window_fixture.cpp)
 # The keys test reads the README's table of the window's keys.
 target_compile_definitions(window_tests PRIVATE FLIGHTSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_include_directories(window_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/input)  # virtual_device.h
