@@ -176,36 +176,15 @@ double profile_drag(const BladeParameters& b, double ct) {
   return b.drag_0 + b.drag_1 * alpha_mean + b.drag_2 * alpha_mean * alpha_mean;
 }
 
-namespace {
-
-// The energy balance's C_Q (see the header) and the H force, given the profile drag delta.
-double torque_at_drag(const BladeParameters& b, const BladeInputs& in, double ct, double beta_1c, double delta) {
-  const double mu = std::min(in.mu, kMaxMu);
-  const double induced = (b.induced_power_factor * in.lambda_0 - in.mu_z + mu * beta_1c) * ct;
-  // The profile drag's own torque (2.155). Its in-plane H force is a force on the hub (see
-  // profile_h_force_coefficient), which the thrust's tilt pays for in the term above: the two
-  // make the classic profile power sigma delta / 8 (1 + 3 mu^2); 1 + 3 mu^2 here as well would pay
-  // for the H force twice.
-  return induced + b.solidity * delta / 8.0 * (1.0 + mu * mu);
-}
-double h_force_at_drag(const BladeParameters& b, const BladeInputs& in, double delta) {
-  return b.solidity * delta * std::min(in.mu, kMaxMu) / 4.0;
-}
-
-}  // namespace
-
-double torque_coefficient(const BladeParameters& b, const BladeInputs& in, double ct, double beta_1c) {
-  return torque_at_drag(b, in, ct, beta_1c, profile_drag(b, ct));
-}
-
-double profile_h_force_coefficient(const BladeParameters& b, const BladeInputs& in, double ct) {
-  return h_force_at_drag(b, in, profile_drag(b, ct));
-}
-
 ShaftCoefficients torque_and_h_force_coefficients(const BladeParameters& b, const BladeInputs& in, double ct,
                                                   double beta_1c) {
   const double delta = profile_drag(b, ct);
-  return {torque_at_drag(b, in, ct, beta_1c, delta), h_force_at_drag(b, in, delta)};
+  const double mu = std::min(in.mu, kMaxMu);
+  const double induced = (b.induced_power_factor * in.lambda_0 - in.mu_z + mu * beta_1c) * ct;
+  // The profile drag's own torque (2.155). Its in-plane H force is a force on the hub, which the
+  // thrust's tilt pays for in the term above: the two make the classic profile power
+  // sigma delta / 8 (1 + 3 mu^2); 1 + 3 mu^2 here as well would pay for the H force twice.
+  return {induced + b.solidity * delta / 8.0 * (1.0 + mu * mu), b.solidity * delta * mu / 4.0};
 }
 
 }  // namespace fdm::rotor

@@ -5,7 +5,7 @@
 #  flightsim_window_core: the parts without Qt or OSG (flight setups as scenario files, the
 #    hand-over of the start's controls to the pilot, status and fault texts), tested on their own.
 #  flightsim_window: the Qt widgets.
-find_package(Qt6 REQUIRED COMPONENTS Widgets OpenGLWidgets)
+find_package(Qt6 REQUIRED COMPONENTS Widgets OpenGL)
 find_package(OpenSceneGraph REQUIRED COMPONENTS osgGA osgViewer)  # the embedded viewer and its event queue
 
 add_library(flightsim_window_core STATIC
@@ -23,7 +23,7 @@ add_library(flightsim_window STATIC ${WINDOW_HEADERS}
   src/new_flight_dialog.cpp src/flight_session.cpp src/key_map.cpp src/run_window.cpp src/panels.cpp)
 set_target_properties(flightsim_window PROPERTIES AUTOMOC ON)
 target_link_libraries(flightsim_window
-  PUBLIC flightsim_window_core flightsim_scene flightsim_input fdm_record Qt6::Widgets Qt6::OpenGLWidgets
+  PUBLIC flightsim_window_core flightsim_scene flightsim_input fdm_record Qt6::Widgets Qt6::OpenGL
   PRIVATE ${OPENSCENEGRAPH_LIBRARIES} flightsim_paths flightsim_options)
 
 if(TARGET flightsim_instruments)

@@ -171,7 +171,7 @@ TEST(RotorBlade, HoverTorqueIsInducedPlusProfile) {
   const ThrustInflow ti = solve_thrust_and_inflow(b, in);
   in.lambda_0 = ti.lambda_0;
   const double expected = 1.15 * ti.lambda_0 * ti.thrust_coefficient + b.solidity * 0.009 / 8.0;
-  EXPECT_NEAR(torque_coefficient(b, in, ti.thrust_coefficient, 0.0), expected, 1e-15);
+  EXPECT_NEAR(torque_and_h_force_coefficients(b, in, ti.thrust_coefficient, 0.0).torque, expected, 1e-15);
 }
 
 }  // namespace

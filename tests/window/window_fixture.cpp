@@ -53,7 +53,7 @@ RegionStats stats(const QImage& img, const QRect& r) {
 
 void WindowTest::SetUp() {
   if (QGuiApplication::platformName() != "xcb")
-    GTEST_SKIP() << "QOpenGLWidget needs the xcb platform (run under xvfb-run), not '"
+    GTEST_SKIP() << "the GL view needs the xcb platform (run under xvfb-run), not '"
                  << QGuiApplication::platformName().toStdString() << "'";
   QSettings settings;  // test mode: ~/.qttest, never the user's settings
   settings.clear();

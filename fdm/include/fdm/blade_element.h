@@ -104,12 +104,9 @@ struct ThrustInflow {
 ThrustInflow solve_thrust_and_inflow(const BladeParameters& b, BladeInputs in);
 /// delta at this thrust.
 double profile_drag(const BladeParameters& b, double thrust_coefficient);
-/// C_Q from the energy balance (see above), with the flapping of this state.
-double torque_coefficient(const BladeParameters& b, const BladeInputs& in, double thrust_coefficient,
-                          double beta_1c);
-/// The profile drag's in-plane force coefficient, sigma delta mu / 4 (aft in control-wind axes).
-double profile_h_force_coefficient(const BladeParameters& b, const BladeInputs& in, double thrust_coefficient);
-/// Both of the above at once, the profile drag worked out once for the two (the same numbers).
+/// C_Q from the energy balance (see above), with the flapping of this state, and the profile
+/// drag's in-plane H force coefficient, sigma delta mu / 4 (aft in control-wind axes): one profile
+/// drag delta for the two.
 struct ShaftCoefficients {
   double torque = 0.0;   // C_Q
   double h_force = 0.0;  // sigma delta mu / 4
