@@ -1,6 +1,7 @@
 // Shared by every program of the scene (prepended after each file's #version line).
-// Directions are unit vectors; "Eye" ones are in eye space, "World" ones in the local ENU frame.
-uniform vec3 u_sunWorld;
+// Directions are unit vectors; "Eye" ones are in eye space, "Level" ones in the vehicle's level
+// frame (east, north and up under it: the sky dome's axes).
+uniform vec3 u_sunLevel;
 uniform vec3 u_sunEye;
 uniform vec3 u_upEye;
 uniform vec3 u_sunColour;     // direct sunlight (0 at night)

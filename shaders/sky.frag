@@ -7,7 +7,7 @@ varying vec3 v_gradient;  // sky.vert
 
 void main() {
     vec3 d = normalize(v_dir);
-    vec3 c = withGroundHaze(v_gradient + sunGlow(dot(d, u_sunWorld), true), d.z);
+    vec3 c = withGroundHaze(v_gradient + sunGlow(dot(d, u_sunLevel), true), d.z);
     // Stars at night: sparse cells on the sphere of directions, fading towards the horizon.
 #ifdef STARS
     if (d.z > 0.0) {

@@ -6,7 +6,7 @@ varying vec3 v_dir;
 varying vec3 v_gradient;
 void main() {
     v_dir = gl_Vertex.xyz;
-    v_gradient = skyGradient(normalize(gl_Vertex.xyz), u_sunWorld, vec3(0.0, 0.0, 1.0));
+    v_gradient = skyGradient(normalize(gl_Vertex.xyz), u_sunLevel, vec3(0.0, 0.0, 1.0));
     // On the far plane (just inside it), drawn after the opaque scene with a depth test: only the
     // pixels nothing covers are shaded, not the whole screen under the terrain.
     vec4 p = gl_ModelViewProjectionMatrix * gl_Vertex;

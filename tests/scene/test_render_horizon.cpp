@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "render/scenario_state.h"
 #include "render_fixture.h"
 
 namespace flightsim::test {
@@ -91,12 +92,12 @@ TEST(RenderHorizon, PitchUpTenDegreesMovesItDownByTheFocalLengthTimesTheTangent)
   EXPECT_GT(predicted, 35.0);  // ~41 px: the test can tell a pitch error from noise
 }
 
-TEST(RenderHorizon, RollThirtyDegreesTiltsItThirtyDegrees) {
-  const Shot shot = shoot(on_threshold(flat_scene(), 0.0, 30.0));
-  // Least-squares line through the horizon's pixel edge in every column clear of the borders.
+// The horizon's tilt in the image [deg], positive when it falls to the right: a least-squares
+// line through its pixel edge in every column clear of the borders.
+double horizon_tilt_deg(const osg::Image& img) {
   double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
   for (int x = 0; x < kWidth; ++x) {
-    const int y = horizon_row(*shot.image, x);
+    const int y = horizon_row(img, x);
     if (y < 3 || y > kHeight - 3) continue;
     const double cx = x + 0.5;
     n += 1;
@@ -105,11 +106,58 @@ TEST(RenderHorizon, RollThirtyDegreesTiltsItThirtyDegrees) {
     sxx += cx * cx;
     sxy += cx * y;
   }
-  ASSERT_GT(n, 0.8 * kWidth);
-  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  EXPECT_GT(n, 0.8 * kWidth) << "the horizon is not across the image";
+  return std::atan((n * sxy - sx * sy) / (n * sxx - sx * sx)) / kDeg;
+}
+
+TEST(RenderHorizon, RollThirtyDegreesTiltsItThirtyDegrees) {
+  const Shot shot = shoot(on_threshold(flat_scene(), 0.0, 30.0));
   // Right wing down: the world turns anticlockwise in the image, the horizon rises to the right
   // (rows count downwards, so the slope is negative).
-  EXPECT_NEAR(std::atan(slope) / kDeg, -30.0, 1.0);
+  EXPECT_NEAR(horizon_tilt_deg(*shot.image), -30.0, 1.0);
+}
+
+// Over lat 0, lon 0 (the C172's cruise scenario), 5,300 km from the airfield at 47 N 8 E: the
+// verticals there and at the airfield, whose ENU the scene is drawn in, are 48 deg apart. The
+// horizon (the sky dome's, no terrain is that far) must be the vehicle's, level with its wings
+// as the attitude indicator shows them. With the airfield's vertical it was tilted by 48 deg.
+fdm::rt::Snapshot over_the_equator(double roll_deg) {
+  return render::placed_snapshot(fdm::Geodetic{0.0, 0.0, 914.0}, 90.0, 0.0, roll_deg);
+}
+
+TEST(RenderHorizon, FarFromTheAirfieldALevelAircraftSeesItLevelWhereTheSkyEnds) {
+  const Shot shot = shoot(over_the_equator(0.0));
+  EXPECT_NEAR(horizon_tilt_deg(*shot.image), 0.0, 1.0);
+  // The dome's haze blends in over the first 0.06 rad below its level (shaders/common.glsl,
+  // withGroundHaze): the sky ends between the centre row and that depression.
+  const double row = mean_horizon_row(*shot.image);
+  EXPECT_GE(row, 0.5 * kHeight - 1.0);
+  EXPECT_LE(row, 0.5 * kHeight + shot.focal_px * std::tan(0.06) + 1.0);
+}
+
+TEST(RenderHorizon, FarFromTheAirfieldRollTiltsItByTheRoll) {
+  EXPECT_NEAR(horizon_tilt_deg(*shoot(over_the_equator(20.0)).image), -20.0, 1.0);
+}
+
+// Where a body point falls in the image of a frame: column and row [px], rows down.
+osg::Vec2d image_of(const osg::Vec3d& body_m, const fdm::rt::Snapshot& s, const scene::FrameCamera& fc) {
+  const osg::Vec3d ndc = body_m * scene::LocalFrame::model_matrix(flat_scene().frame().pose(s)) * fc.view * fc.projection;
+  return {0.5 * (ndc.x() + 1.0) * kWidth, 0.5 * (1.0 - ndc.y()) * kHeight};
+}
+
+TEST(RenderHorizon, FarFromTheAirfieldTheChaseViewShowsTheWingsLevelWithTheHorizon) {
+  scene::FrameRequest r = geometry_request();
+  r.view = scene::View::Chase;
+  const fdm::rt::Snapshot s = over_the_equator(0.0);
+  const osg::ref_ptr<osg::Image> image = renderer().render(flat_scene(), s, r);
+  const scene::FrameCamera fc = flat_scene().update(s, r);
+  // The chase camera pitches down onto the aircraft but never rolls: the horizon is level, and
+  // so is the line from wing tip to wing tip of the level aircraft seen from behind. With the
+  // airfield's vertical the horizon was level too, the aircraft banked 48 deg against it.
+  const osg::Vec2d left = image_of({0.0, -5.0, 0.0}, s, fc), right = image_of({0.0, 5.0, 0.0}, s, fc);
+  const double wings_deg = std::atan2(right.y() - left.y(), right.x() - left.x()) / kDeg;
+  EXPECT_NEAR(horizon_tilt_deg(*image), 0.0, 1.0);
+  EXPECT_NEAR(wings_deg, 0.0, 1.0);
 }
 
 bool is_grass(const Rgb& p) { return p.g > p.r + 15 && p.g > p.b + 15; }

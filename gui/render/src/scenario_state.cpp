@@ -33,8 +33,11 @@ fdm::rt::Snapshot snapshot_of(const fdm::Simulation& sim) {
 
 fdm::rt::Snapshot placed_snapshot(const fdm::HeightfieldTerrain& t, const Eigen::Vector2d& en, double height_m,
                                   double heading_deg, double pitch_deg, double roll_deg) {
+  return placed_snapshot(t.geodetic_from_local(en, t.height_at(en) + height_m), heading_deg, pitch_deg, roll_deg);
+}
+
+fdm::rt::Snapshot placed_snapshot(const fdm::Geodetic& g, double heading_deg, double pitch_deg, double roll_deg) {
   constexpr double kDeg = std::numbers::pi / 180.0;
-  const fdm::Geodetic g = t.geodetic_from_local(en, t.height_at(en) + height_m);
   const Eigen::Vector3d r = fdm::Ellipsoid::wgs84().to_ecef(g);
   const Eigen::Matrix3d ned_from_ecef = fdm::Ellipsoid::dcm_ned_from_ecef(g.latitude_rad, g.longitude_rad);
   const fdm::EulerAngles e{roll_deg * kDeg, pitch_deg * kDeg, heading_deg * kDeg};

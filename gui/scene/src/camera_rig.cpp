@@ -12,20 +12,23 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 Eigen::Vector3d eig(const osg::Vec3d& v) { return {v.x(), v.y(), v.z()}; }
 osg::Vec3d vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-// A camera at `eye` looking at `target` with the horizon level.
-CameraSetup look_at(const osg::Vec3d& eye, const osg::Vec3d& target, double vfov_deg, double near_m) {
+// A camera at `eye` looking at `target` with the horizon level: its right is horizontal for `up`.
+CameraSetup look_at(const osg::Vec3d& eye, const osg::Vec3d& target, const Eigen::Vector3d& up, double vfov_deg,
+                    double near_m) {
   const Eigen::Vector3d back = (eig(eye) - eig(target)).normalized();
-  const Eigen::Vector3d right = Eigen::Vector3d::UnitZ().cross(back).normalized();
+  const Eigen::Vector3d right = up.cross(back).normalized();
   Eigen::Matrix3d cam;
   cam << right, back.cross(right), back;
   return {view_matrix(cam, eye), eye, vfov_deg, near_m, 40000.0};
 }
 
-// Unit horizontal direction of the nose.
+// Unit horizontal direction of the nose, in the vehicle's own level frame (north when it points
+// straight up or down).
 Eigen::Vector3d heading_dir(const Pose& pose) {
-  Eigen::Vector3d f = pose.enu_from_body.col(0);
-  f.z() = 0.0;
-  return f.norm() > 1e-6 ? f.normalized() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d up = pose.enu_from_level.col(2);
+  const Eigen::Vector3d nose = pose.enu_from_body.col(0);
+  const Eigen::Vector3d f = nose - up * up.dot(nose);
+  return f.norm() > 1e-6 ? f.normalized() : Eigen::Vector3d(pose.enu_from_level.col(1));
 }
 
 }  // namespace
@@ -70,21 +73,22 @@ CameraSetup camera_for(View v, const Pose& pose, const ViewParameters& p) {
       return {view_matrix(cam, eye), eye, 55.0, 0.2, 40000.0};
     }
     case View::Chase: {
-      const Eigen::Vector3d f = heading_dir(pose);
-      const osg::Vec3d eye = target - vec(f) * p.chase_distance_m + osg::Vec3d(0, 0, p.chase_height_m);
-      return look_at(eye, target + osg::Vec3d(0, 0, 0.8), 45.0, 1.0);
+      const Eigen::Vector3d f = heading_dir(pose), up = pose.enu_from_level.col(2);
+      const osg::Vec3d eye = target + vec(-f * p.chase_distance_m + up * p.chase_height_m);
+      return look_at(eye, target + vec(up * 0.8), up, 45.0, 1.0);
     }
     case View::Orbit: {
-      const Eigen::Vector3d f = heading_dir(pose), r(f.y(), -f.x(), 0.0);
+      const Eigen::Vector3d f = heading_dir(pose), up = pose.enu_from_level.col(2), r = f.cross(up);
       const double az = p.orbit_azimuth_deg * kDeg, el = p.orbit_elevation_deg * kDeg;
-      const Eigen::Vector3d d = std::cos(el) * (std::cos(az) * f + std::sin(az) * r) + std::sin(el) * Eigen::Vector3d::UnitZ();
-      return look_at(target + vec(d) * p.orbit_distance_m, target, 45.0, 1.0);
+      const Eigen::Vector3d d = std::cos(el) * (std::cos(az) * f + std::sin(az) * r) + std::sin(el) * up;
+      return look_at(target + vec(d) * p.orbit_distance_m, target, up, 45.0, 1.0);
     }
     case View::Tower: {
       // Zoom so that 40 m around the aircraft fill the height, within 2 .. 50 deg.
       const double dist = (target - p.tower_eye).length();
       const double fov = std::clamp(2.0 * std::atan(20.0 / std::max(dist, 1.0)) / kDeg, 2.0, 50.0);
-      return look_at(p.tower_eye, target, fov, 2.0);
+      // The tower stands at the airfield: its vertical is the scene's.
+      return look_at(p.tower_eye, target, Eigen::Vector3d::UnitZ(), fov, 2.0);
     }
   }
   return {};

@@ -2,13 +2,22 @@
 
 namespace flightsim::scene {
 
-LocalFrame::LocalFrame(const fdm::Geodetic& origin)
-    : ellipsoid_(fdm::Ellipsoid::wgs84()), origin_ecef_(ellipsoid_.to_ecef(origin)) {
-  const Eigen::Matrix3d ned = fdm::Ellipsoid::dcm_ned_from_ecef(origin.latitude_rad, origin.longitude_rad);
-  enu_from_ecef_.row(0) = ned.row(1);
-  enu_from_ecef_.row(1) = ned.row(0);
-  enu_from_ecef_.row(2) = -ned.row(2);
+namespace {
+
+// East-north-up from ECEF at a latitude and longitude: the NED rows reordered (spec section 2).
+Eigen::Matrix3d enu_from_ecef_at(const fdm::Geodetic& g) {
+  const Eigen::Matrix3d ned = fdm::Ellipsoid::dcm_ned_from_ecef(g.latitude_rad, g.longitude_rad);
+  Eigen::Matrix3d enu;
+  enu.row(0) = ned.row(1);
+  enu.row(1) = ned.row(0);
+  enu.row(2) = -ned.row(2);
+  return enu;
 }
+
+}  // namespace
+
+LocalFrame::LocalFrame(const fdm::Geodetic& origin)
+    : ellipsoid_(fdm::Ellipsoid::wgs84()), origin_ecef_(ellipsoid_.to_ecef(origin)), enu_from_ecef_(enu_from_ecef_at(origin)) {}
 
 osg::Vec3d LocalFrame::from_ecef(const Eigen::Vector3d& r) const {
   const Eigen::Vector3d p = enu_from_ecef_ * (r - origin_ecef_);
@@ -19,17 +28,20 @@ Eigen::Vector3d LocalFrame::to_ecef(const osg::Vec3d& p) const {
   return origin_ecef_ + enu_from_ecef_.transpose() * Eigen::Vector3d(p.x(), p.y(), p.z());
 }
 
+Eigen::Matrix3d LocalFrame::enu_from_level_at(const osg::Vec3d& p) const {
+  return enu_from_ecef_ * enu_from_ecef_at(to_geodetic(p)).transpose();
+}
+
 osg::Vec3d LocalFrame::up_at(const osg::Vec3d& p) const {
-  const fdm::Geodetic g = to_geodetic(p);
-  const Eigen::Matrix3d ned = fdm::Ellipsoid::dcm_ned_from_ecef(g.latitude_rad, g.longitude_rad);
-  const Eigen::Vector3d up = enu_from_ecef_ * (-ned.row(2).transpose());
+  const Eigen::Vector3d up = enu_from_level_at(p).col(2);
   return {up.x(), up.y(), up.z()};
 }
 
 Pose LocalFrame::pose(const fdm::rt::Snapshot& s) const {
   const Eigen::Vector3d r(s.pos_ecef_m[0], s.pos_ecef_m[1], s.pos_ecef_m[2]);
   const Eigen::Quaterniond q(s.att_ecef_wxyz[0], s.att_ecef_wxyz[1], s.att_ecef_wxyz[2], s.att_ecef_wxyz[3]);
-  return {from_ecef(r), enu_from_ecef_ * q.normalized().toRotationMatrix()};
+  const osg::Vec3d position = from_ecef(r);
+  return {position, enu_from_ecef_ * q.normalized().toRotationMatrix(), enu_from_level_at(position)};
 }
 
 osg::Matrixd LocalFrame::to_osg(const Eigen::Matrix3d& R, const osg::Vec3d& t) {

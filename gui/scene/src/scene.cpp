@@ -45,7 +45,7 @@ Scene::Scene(const SceneOptions& o)
   ss->addUniform(new osg::Uniform("u_noiseAmount", 0.0f));
   ss->addUniform(new osg::Uniform("u_shininess", 0.0f));
   ss->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
-  sun_world_ = uniform("u_sunWorld", {0, 0, 1});
+  sun_level_ = uniform("u_sunLevel", {0, 0, 1});
   sun_eye_ = uniform("u_sunEye", {0, 0, 1});
   up_eye_ = uniform("u_upEye", {0, 1, 0});
   sun_colour_ = uniform("u_sunColour", {1, 1, 1});
@@ -124,15 +124,17 @@ void Scene::set_aircraft(const std::filesystem::path& aircraft_dir) {
   }
 }
 
-void Scene::set_light(const osg::Vec3d& sun_enu, const osg::Matrixd& view, double visibility_m) {
-  const SkyLight L = sky_light(sun_enu);
+void Scene::set_light(const osg::Vec3d& sun_level, const Pose& pose, const osg::Matrixd& view, double visibility_m) {
+  const SkyLight L = sky_light(sun_level);
+  // From the vehicle's level frame to the eye's.
   auto to_eye = [&](const osg::Vec3d& d) {
-    osg::Vec3 e = osg::Matrixd::transform3x3(d, view);
+    const Eigen::Vector3d enu = pose.enu_from_level * Eigen::Vector3d(d.x(), d.y(), d.z());
+    osg::Vec3 e = osg::Matrixd::transform3x3(osg::Vec3d(enu.x(), enu.y(), enu.z()), view);
     e.normalize();
     return e;
   };
-  sun_world_->set(osg::Vec3(sun_enu));
-  sun_eye_->set(to_eye(sun_enu));
+  sun_level_->set(osg::Vec3(sun_level));
+  sun_eye_->set(to_eye(sun_level));
   up_eye_->set(to_eye(osg::Vec3d(0, 0, 1)));
   sun_colour_->set(L.sun_colour);
   ambient_->set(L.ambient);
@@ -170,10 +172,10 @@ FrameCamera Scene::update(const fdm::rt::Snapshot& s, const FrameRequest& r) {
                                     std::tan(0.5 * osg::DegreesToRadians(55.0)));
   fc.cull_mask = r.view == View::Cockpit ? ~0u : ~kMaskCockpitInterior;
   if (!r.show_aircraft) fc.cull_mask &= ~(kMaskCockpitInterior | kMaskExterior);
-  sky_.follow(fc.setup.eye);
+  sky_.follow(fc.setup.eye, pose.enu_from_level);
   const fdm::Geodetic g = frame_.to_geodetic(pose.position);
   const double utc_h = r.local_time_h - terrain_->parameters().airfield.utc_offset_h;
-  set_light(sun_direction_enu(g.latitude_rad, g.longitude_rad, r.day_of_year, utc_h), fc.view, r.visibility_m);
+  set_light(sun_direction_enu(g.latitude_rad, g.longitude_rad, r.day_of_year, utc_h), pose, fc.view, r.visibility_m);
   return fc;
 }
 

@@ -7,6 +7,8 @@
 #include <osg/Geode>
 #include <osg/Geometry>
 
+#include "scene/local_frame.h"
+
 namespace flightsim::scene {
 
 SkyDome::SkyDome(double radius_m) : transform_(new osg::MatrixTransform) {
@@ -41,6 +43,10 @@ SkyDome::SkyDome(double radius_m) : transform_(new osg::MatrixTransform) {
   ss->setAttributeAndModes(new osg::Depth(osg::Depth::LEQUAL, 0.0, 1.0, false));
   transform_->addChild(geode.get());
   transform_->setName("sky");
+}
+
+void SkyDome::follow(const osg::Vec3d& eye, const Eigen::Matrix3d& enu_from_level) {
+  transform_->setMatrix(LocalFrame::to_osg(enu_from_level, eye));
 }
 
 }  // namespace flightsim::scene

@@ -19,6 +19,9 @@ fdm::rt::Snapshot snapshot_of(const fdm::Simulation& sim);
 /// the ground [m], Euler angles relative to the local NED frame [deg] (tests, benchmarks, views).
 fdm::rt::Snapshot placed_snapshot(const fdm::HeightfieldTerrain& terrain, const Eigen::Vector2d& en, double height_m,
                                   double heading_deg, double pitch_deg = 0.0, double roll_deg = 0.0);
+/// The same anywhere on the Earth: at a latitude, longitude and height above the ellipsoid.
+fdm::rt::Snapshot placed_snapshot(const fdm::Geodetic& where, double heading_deg, double pitch_deg = 0.0,
+                                  double roll_deg = 0.0);
 
 fdm::rt::Snapshot run_scenario_to(const std::filesystem::path& scenario, double time_s,
                                   std::shared_ptr<const fdm::Terrain> terrain,

@@ -16,6 +16,10 @@ namespace flightsim::scene {
 struct Pose {
   osg::Vec3d position;          // of the body origin (the reference CG)
   Eigen::Matrix3d enu_from_body;  // columns: body x (forward), y (right), z (down) in ENU
+  /// The vehicle's own level frame: columns its local east, north and up (the ellipsoid normal
+  /// under it) in the scene's ENU. The airfield's up is not the vehicle's far from the field (48 deg
+  /// apart over lat 0, lon 0): horizons, the chase camera and the sky take this one.
+  Eigen::Matrix3d enu_from_level = Eigen::Matrix3d::Identity();
 };
 
 class LocalFrame {
@@ -26,6 +30,9 @@ class LocalFrame {
   Eigen::Vector3d to_ecef(const osg::Vec3d& p) const;
   osg::Vec3d from_geodetic(const fdm::Geodetic& g) const { return from_ecef(ellipsoid_.to_ecef(g)); }
   fdm::Geodetic to_geodetic(const osg::Vec3d& p) const { return ellipsoid_.to_geodetic(to_ecef(p)); }
+  /// The local level frame (east, north, up: the ellipsoid normal) at a point of the scene, as
+  /// columns in the scene's ENU.
+  Eigen::Matrix3d enu_from_level_at(const osg::Vec3d& p) const;
   /// The local up (the ellipsoid normal) at a point of the scene.
   osg::Vec3d up_at(const osg::Vec3d& p) const;
 

@@ -72,7 +72,8 @@ class Scene {
   FrameCamera update(const fdm::rt::Snapshot& s, const FrameRequest& r);
 
  private:
-  void set_light(const osg::Vec3d& sun_enu, const osg::Matrixd& view, double visibility_m);
+  /// The sun in the vehicle's level frame (its east, north, up), the vehicle and the view.
+  void set_light(const osg::Vec3d& sun_level, const Pose& pose, const osg::Matrixd& view, double visibility_m);
   osg::ref_ptr<osg::Uniform> uniform(const char* name, const osg::Vec3& v);
 
   std::shared_ptr<const fdm::HeightfieldTerrain> terrain_;
@@ -89,7 +90,7 @@ class Scene {
   osg::ref_ptr<osg::MatrixTransform> cockpit_;   // the panel, placed in body axes
   osg::ref_ptr<osg::Switch> runway_lights_;      // on at dusk
   osg::Vec3d tower_eye_;
-  osg::ref_ptr<osg::Uniform> sun_world_, sun_eye_, up_eye_, sun_colour_, ambient_, zenith_, horizon_sun_,
+  osg::ref_ptr<osg::Uniform> sun_level_, sun_eye_, up_eye_, sun_colour_, ambient_, zenith_, horizon_sun_,
       horizon_away_, ground_haze_, fog_density_, night_;
 };
 
