@@ -3,15 +3,19 @@
 // two stabilizers and four skid contacts) plus the once-per-step updates, in hover and in cruise.
 // The helicopter is not stable hands-off: the run is reset every 2 s of flight to stay near trim.
 // Then the main rotor's evaluation and its inflow solution alone, in the conditions of that cruise:
-// their times against their instruction counts show how far the rotor is bound by latency.
+// their times against their instruction counts show how far the rotor is bound by latency. Last,
+// both rotors one after the other and with their inflows solved together (RotorSystem's way), each
+// evaluation waiting for the last as a step's do.
 #include <benchmark/benchmark.h>
 
 #include <array>
 #include <memory>
+#include <utility>
 #include <numbers>
 
 #include "fdm/main_rotor.h"
 #include "fdm/simulation.h"
+#include "fdm/tail_rotor.h"
 #include "fdm/trim.h"
 #include "fdm/units.h"
 #include "fdm/vehicle_reader.h"
@@ -96,5 +100,39 @@ void BM_R44_InflowSolution_Cruise(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(fdm::rotor::solve_thrust_and_inflow(b, in[i++ & 1023]));
 }
 BENCHMARK(BM_R44_InflowSolution_Cruise);
+
+// Both rotors at each of the cruise's conditions. Each pass's rotor speed carries +-0 times the
+// last pass's thrusts (the same speed to the bit): the passes wait for each other as RK4's stages
+// do, so the benchmark times the chain's latency, not a loop of overlapping calls.
+template <class BothRotors>
+void both_rotors_chained(benchmark::State& state, BothRotors both) {
+  const fdm::MainRotor main(fdm::test_vehicles::r44_main_rotor());
+  const fdm::TailRotor tail(fdm::test_vehicles::r44_tail_rotor());
+  const CruiseConditions& c = cruise_conditions();
+  std::size_t i = 0;
+  double carry = 0.0;
+  for (auto _ : state) {
+    const auto [m, t] = both(main, tail, c[i++ & 1023], kOmega + carry);
+    carry = 0.0 * (m.thrust_N + t.thrust_N);
+  }
+  benchmark::DoNotOptimize(carry);
+}
+
+void BM_R44_BothRotors_OneByOne_Cruise(benchmark::State& state) {
+  both_rotors_chained(state, [](const fdm::MainRotor& m, const fdm::TailRotor& t, const fdm::FlightConditions& c,
+                                double omega) { return std::pair(m.evaluate(c, omega), t.evaluate(c, omega)); });
+}
+BENCHMARK(BM_R44_BothRotors_OneByOne_Cruise);
+
+void BM_R44_BothRotors_Together_Cruise(benchmark::State& state) {
+  both_rotors_chained(state, [](const fdm::MainRotor& m, const fdm::TailRotor& t, const fdm::FlightConditions& c,
+                                double omega) {  // as RotorSystem::rotors
+    const fdm::MainRotor::Solution ms = m.solution_inputs(c, omega);
+    const fdm::TailRotor::Solution ts = t.solution_inputs(c, omega);
+    const auto [mi, ti] = fdm::rotor::solve_thrust_and_inflow(ms.blade, ms.in, t.blade(), ts.in);
+    return std::pair(m.output(c, omega, ms, mi), t.output(c, ts, ti));
+  });
+}
+BENCHMARK(BM_R44_BothRotors_Together_Cruise);
 
 }  // namespace

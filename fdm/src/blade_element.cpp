@@ -1,6 +1,7 @@
 #include "fdm/blade_element.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -100,42 +101,58 @@ double quadratic_bound(double c0, double c1, double mu, double mu_z, double a, d
   return 2.0 * c0 / (q1 + std::sqrt(q1 * q1 + 4.0 * q2 * c0));  // q's positive root, without cancellation
 }
 
-ThrustInflow solve_without_descent(double c0, double c1, double mu, double mu_z) {
-  const double n = std::sqrt(mu * mu + mu_z * mu_z);
-  const double first = n > 0.0 ? quadratic_bound(c0, c1, mu, mu_z, mu / n, -mu_z / n)
-                               : quadratic_bound(c0, c1, mu, mu_z, 0.0, 1.0);
-  const double d1 = first - mu_z, n1 = std::sqrt(mu * mu + d1 * d1);  // d1 > 0: c0 > 0 here
-  double lo = 0.0, hi = std::min(first, quadratic_bound(c0, c1, mu, mu_z, mu / n1, d1 / n1));
-  double l = hi;
-  constexpr int kMaxSteps = 60;
-  for (int k = 0; k < kMaxSteps; ++k) {
+// One solution of h(l) = 0 by Newton from the upper bound, as a lane that advances a step at a
+// time: one rotor's solution runs one lane, the two rotors' solution two in one loop.
+struct NewtonLane {
+  double c0, c1, mu, mu_z;
+  double lo, hi, l;
+  bool done = false;
+
+  NewtonLane(double c0_, double c1_, double mu_, double mu_z_) : c0(c0_), c1(c1_), mu(mu_), mu_z(mu_z_) {
+    const double n = std::sqrt(mu * mu + mu_z * mu_z);
+    const double first = n > 0.0 ? quadratic_bound(c0, c1, mu, mu_z, mu / n, -mu_z / n)
+                                 : quadratic_bound(c0, c1, mu, mu_z, 0.0, 1.0);
+    const double d1 = first - mu_z, n1 = std::sqrt(mu * mu + d1 * d1);  // d1 > 0: c0 > 0 here
+    lo = 0.0;
+    hi = std::min(first, quadratic_bound(c0, c1, mu, mu_z, mu / n1, d1 / n1));
+    l = hi;
+  }
+  void step() {
     const double d = l - mu_z, root = std::sqrt(mu * mu + d * d);
     const double h = 2.0 * l * root - (c0 + c1 * l);
-    if (std::abs(h) <= 1e-15) break;
+    if (std::abs(h) <= 1e-15) {
+      done = true;
+      return;
+    }
     if (h > 0.0) hi = l; else lo = l;
     const double slope = 2.0 * root + (root > 0.0 ? 2.0 * l * d / root : 0.0) - c1;
     double next = l - h / slope;
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (hi - lo <= 1e-14) break;
+    if (hi - lo <= 1e-14) {
+      done = true;
+      return;
+    }
     l = next;
   }
-  return {c0 + c1 * l, l};
+  ThrustInflow result() const { return {c0 + c1 * l, l}; }
+};
+constexpr int kMaxNewtonSteps = 60;
+
+ThrustInflow solved(NewtonLane lane) {
+  for (int k = 0; k < kMaxNewtonSteps && !lane.done; ++k) lane.step();
+  return lane.result();
 }
 
-}  // namespace
+// In ground effect the inflow is ge times the free-air inflow m of the same thrust: solved in m,
+// the thrust's slope in m is ge c1 (the same convex problem).
+ThrustInflow from_ground_effect(ThrustInflow t, double ge) {
+  t.lambda_0 *= ge;
+  return t;
+}
 
-ThrustInflow solve_thrust_and_inflow(const BladeParameters& b, BladeInputs in) {
-  in.lambda_0 = 0.0;
-  const double c0 = thrust_coefficient(b, in), c1 = thrust_coefficient_slope(b);
-  const double mu = std::min(in.mu, kMaxMu);
+// The regula falsi of solve_thrust_and_inflow for descent (or no positive thrust at zero inflow).
+ThrustInflow solve_in_descent(double c0, double c1, double mu, const BladeInputs& in) {
   const double ge = in.ground_effect;
-  if (in.mu_z <= 0.0 && c0 > 0.0) {
-    // In ground effect the inflow is ge times the free-air inflow m of the same thrust: solved in m,
-    // the thrust's slope in m is ge c1 (the same convex problem).
-    ThrustInflow t = solve_without_descent(c0, ge * c1, mu, in.mu_z);
-    t.lambda_0 *= ge;
-    return t;
-  }
   auto residual = [&](double l) { return l - ge * uniform_inflow(c0 + c1 * l, mu, in.mu_z); };
   double a = 0.0, fa = residual(a);
   if (fa == 0.0) return {c0, 0.0};
@@ -160,6 +177,47 @@ ThrustInflow solve_thrust_and_inflow(const BladeParameters& b, BladeInputs in) {
   }
   l = std::abs(fz) < std::abs(fa) ? z : a;
   return {c0 + c1 * l, l};
+}
+
+// The solver's form of one rotor's problem: C_T = c0 + c1 lambda_0 at the held advance ratio.
+struct ThrustProblem {
+  double c0, c1, mu;
+  bool without_descent;
+};
+ThrustProblem thrust_problem(const BladeParameters& b, BladeInputs in) {
+  in.lambda_0 = 0.0;
+  const double c0 = thrust_coefficient(b, in);
+  return {c0, thrust_coefficient_slope(b), std::min(in.mu, kMaxMu), in.mu_z <= 0.0 && c0 > 0.0};
+}
+
+NewtonLane lane(const ThrustProblem& p, const BladeInputs& in) {
+  return NewtonLane(p.c0, in.ground_effect * p.c1, p.mu, in.mu_z);
+}
+
+ThrustInflow solve(const ThrustProblem& p, const BladeInputs& in) {
+  return p.without_descent ? from_ground_effect(solved(lane(p, in)), in.ground_effect)
+                           : solve_in_descent(p.c0, p.c1, p.mu, in);
+}
+
+}  // namespace
+
+ThrustInflow solve_thrust_and_inflow(const BladeParameters& b, BladeInputs in) { return solve(thrust_problem(b, in), in); }
+
+std::array<ThrustInflow, 2> solve_thrust_and_inflow(const BladeParameters& b0, const BladeInputs& in0,
+                                                    const BladeParameters& b1, const BladeInputs& in1) {
+  const ThrustProblem p0 = thrust_problem(b0, in0), p1 = thrust_problem(b1, in1);
+  if (!(p0.without_descent && p1.without_descent)) return {solve(p0, in0), solve(p1, in1)};
+  // Each lane takes the steps it would alone (at most kMaxNewtonSteps, each stopping at its own
+  // test), so each result is its single solution's to the bit.
+  NewtonLane l0 = lane(p0, in0), l1 = lane(p1, in1);
+  int k = 0;
+  for (; k < kMaxNewtonSteps && !l0.done && !l1.done; ++k) {
+    l0.step();
+    l1.step();
+  }
+  for (int k0 = k; k0 < kMaxNewtonSteps && !l0.done; ++k0) l0.step();  // the lane still going, alone
+  for (int k1 = k; k1 < kMaxNewtonSteps && !l1.done; ++k1) l1.step();
+  return {from_ground_effect(l0.result(), in0.ground_effect), from_ground_effect(l1.result(), in1.ground_effect)};
 }
 
 double ground_effect_factor(double z_over_r, double mu, double lambda_0) {

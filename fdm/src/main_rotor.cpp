@@ -58,34 +58,52 @@ double MainRotor::root_pitch_rad(double collective) const {
 }
 
 MainRotorOutput MainRotor::evaluate(const FlightConditions& c, double omega) const {
+  const Solution x = solution_inputs(c, omega);
+  if (!x.loaded) return unloaded();
+  return output(c, omega, x, rotor::solve_thrust_and_inflow(x.blade, x.in));
+}
+
+MainRotorOutput MainRotor::unloaded() const {
   MainRotorOutput o;
   o.spin_axis_body = spin_axis_body_;
-  if (!(omega > kMinOmega)) return o;
+  return o;
+}
+
+MainRotor::Solution MainRotor::solution_inputs(const FlightConditions& c, double omega) const {
+  Solution x;
+  x.loaded = omega > kMinOmega;
+  if (!x.loaded) return x;
 
   // Hub velocity and body rates, body -> rotor -> control -> control-wind (2.101)-(2.108).
   const Eigen::Vector3d v_hub_b = c.vel_air_body_mps + c.omega_air_body_rps.cross(p_.hub_body_m);
   const double back = cyclic_tilt(c.controls.pitch, p_.cyclic_forward_rad, p_.cyclic_aft_rad);
   const double right = cyclic_tilt(c.controls.roll, p_.cyclic_left_rad, p_.cyclic_right_rad);
   const Eigen::Matrix3d control_from_body = rotor::control_from_body(back, right, rotor_from_body_);
-  const Eigen::Matrix3d wind_from_body =
-      rotor::wind_from_body(Eigen::Vector3d(control_from_body * v_hub_b), control_from_body);
-  const Eigen::Vector3d v_cw = wind_from_body * v_hub_b;
-  const Eigen::Vector3d w_cw = wind_from_body * c.omega_air_body_rps;
+  x.wind_from_body = rotor::wind_from_body(Eigen::Vector3d(control_from_body * v_hub_b), control_from_body);
+  const Eigen::Vector3d v_cw = x.wind_from_body * v_hub_b;
+  const Eigen::Vector3d w_cw = x.wind_from_body * c.omega_air_body_rps;
 
-  const rotor::RotorBlades& blades = p_.blades;
-  const double tip_speed = omega * blades.radius_m;
-  const double rho = c.air.density_kg_m3;
-  rotor::BladeParameters b = blade_;
-  b.lock_number = rho * lock_per_density_;
-
-  rotor::BladeInputs in;
+  const double tip_speed = omega * p_.blades.radius_m;
+  x.blade = blade_;
+  x.blade.lock_number = c.air.density_kg_m3 * lock_per_density_;
+  rotor::BladeInputs& in = x.in;
   in.theta_0_rad = root_pitch_rad(c.controls.collective);
   in.mu = std::max(v_cw.x(), 0.0) / tip_speed;
   in.mu_z = v_cw.z() / tip_speed;
   in.p_bar = w_cw.x() / omega;
   in.q_bar = w_cw.y() / omega;
   in.weight_term = kG0 * p_.blade_first_moment_kgm / (p_.blade_flap_inertia_kgm2 * omega * omega);
-  rotor::ThrustInflow ti = rotor::solve_thrust_and_inflow(b, in);
+  return x;
+}
+
+MainRotorOutput MainRotor::output(const FlightConditions& c, double omega, const Solution& x,
+                                  rotor::ThrustInflow ti) const {
+  MainRotorOutput o = unloaded();
+  const rotor::RotorBlades& blades = p_.blades;
+  const double tip_speed = omega * blades.radius_m;
+  const double rho = c.air.density_kg_m3;
+  const rotor::BladeParameters& b = x.blade;
+  rotor::BladeInputs in = x.in;
   // Near the ground: the factor from the inflow out of ground effect, then the solution again.
   in.ground_effect = within_ground_effect_reach(c)
                          ? rotor::ground_effect_factor(hub_height_m(c) / blades.radius_m, in.mu, ti.lambda_0)
@@ -103,7 +121,7 @@ MainRotorOutput MainRotor::evaluate(const FlightConditions& c, double omega) con
       rotor::torque_and_h_force_coefficients(b, in, ti.thrust_coefficient, o.flapping.beta_1c);
   const double h = shaft.h_force * force_scale;
   const Eigen::Vector3d f_cw = o.thrust_N * rotor::disc_normal_up(o.flapping, p_.rotation) - h * Eigen::Vector3d::UnitX();
-  o.loads.force_body_N = wind_from_body.transpose() * f_cw;
+  o.loads.force_body_N = x.wind_from_body.transpose() * f_cw;
   o.loads.moment_body_Nm = p_.hub_body_m.cross(o.loads.force_body_N);
   o.torque_Nm = shaft.torque * force_scale * blades.radius_m;
   o.power_W = o.torque_Nm * omega;

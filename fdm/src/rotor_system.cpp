@@ -28,10 +28,19 @@ void RotorSystem::initialize_in_flight(std::span<double> x, std::span<double> d)
   d[0] = 1.0;
 }
 
+RotorSystem::Output RotorSystem::rotors(const FlightConditions& c, double omega) const {
+  const MainRotor::Solution m = main_.solution_inputs(c, omega);
+  const TailRotor::Solution t = tail_.solution_inputs(c, omega);
+  if (!(m.loaded && t.loaded)) return {main_.evaluate(c, omega), tail_.evaluate(c, omega), {}, {}};
+  // The two inflows at once: their serial chains overlap (the same numbers as one by one).
+  const auto [main_ti, tail_ti] = rotor::solve_thrust_and_inflow(m.blade, m.in, tail_.blade(), t.in);
+  return {main_.output(c, omega, m, main_ti), tail_.output(c, t, tail_ti), {}, {}};
+}
+
 RotorSystem::Output RotorSystem::evaluate(const FlightConditions& c, std::span<const double> x,
                                           std::span<const double> d) const {
   const RotorDriveState s = drive_state(x, d);
-  Output o{main_.evaluate(c, s.rotor_omega_rad_s), tail_.evaluate(c, s.rotor_omega_rad_s), {}, {}};
+  Output o = rotors(c, s.rotor_omega_rad_s);
   const double load = o.main.torque_Nm + o.tail.torque_Nm * tail_.parameters().gear_ratio;
   o.drive = drive_.evaluate(c.controls, c.air, s, load);
 

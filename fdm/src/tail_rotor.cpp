@@ -21,22 +21,33 @@ double TailRotor::root_pitch_rad(double pedal) const {
 }
 
 TailRotorOutput TailRotor::evaluate(const FlightConditions& c, double main_omega) const {
-  TailRotorOutput o;
-  const double omega = main_omega * p_.gear_ratio;
+  const Solution x = solution_inputs(c, main_omega);
+  if (!x.loaded) return {};
+  return output(c, x, rotor::solve_thrust_and_inflow(blade_, x.in));
+}
+
+TailRotor::Solution TailRotor::solution_inputs(const FlightConditions& c, double main_omega) const {
+  Solution x;
+  x.omega_rad_s = main_omega * p_.gear_ratio;
   constexpr double kMinOmega = 1.0;  // rad/s: a stopped rotor carries no load (as the main rotor)
-  if (!(omega > kMinOmega)) return o;
+  x.loaded = x.omega_rad_s > kMinOmega;
+  if (!x.loaded) return x;
   const Eigen::Vector3d v = c.vel_air_body_mps + c.omega_air_body_rps.cross(p_.hub_body_m);
-  const double tip_speed = omega * p_.blades.radius_m;
+  const double tip_speed = x.omega_rad_s * p_.blades.radius_m;
   // The thrust axis is the rotor's -z: a hub velocity along it is a climb (mu_z < 0).
   const double axial = v.dot(p_.thrust_axis_body);
-  const Eigen::Vector3d edgewise = v - axial * p_.thrust_axis_body;
-  const rotor::BladeParameters& b = blade_;
-  rotor::BladeInputs in;
-  in.theta_0_rad = root_pitch_rad(c.controls.yaw);
-  const double edge = edgewise.norm();
-  in.mu = edge / tip_speed;
-  in.mu_z = -axial / tip_speed;
-  const rotor::ThrustInflow ti = rotor::solve_thrust_and_inflow(b, in);
+  x.edgewise = v - axial * p_.thrust_axis_body;
+  x.in.theta_0_rad = root_pitch_rad(c.controls.yaw);
+  x.edge_mps = x.edgewise.norm();
+  x.in.mu = x.edge_mps / tip_speed;
+  x.in.mu_z = -axial / tip_speed;
+  return x;
+}
+
+TailRotorOutput TailRotor::output(const FlightConditions& c, const Solution& x, rotor::ThrustInflow ti) const {
+  TailRotorOutput o;
+  const double tip_speed = x.omega_rad_s * p_.blades.radius_m;
+  rotor::BladeInputs in = x.in;
   in.lambda_0 = ti.lambda_0;
   const double force_scale = c.air.density_kg_m3 * area_ * tip_speed * tip_speed;
   o.thrust_N = ti.thrust_coefficient * force_scale;
@@ -44,13 +55,13 @@ TailRotorOutput TailRotor::evaluate(const FlightConditions& c, double main_omega
   // The profile drag's H force opposes the edgewise flow, as on the main rotor (its power is in
   // the energy balance of the torque through the work the airframe does against it).
   // No flapping: the tilt term of the energy balance vanishes (beta_1c = 0).
-  const rotor::ShaftCoefficients shaft = rotor::torque_and_h_force_coefficients(b, in, ti.thrust_coefficient, 0.0);
+  const rotor::ShaftCoefficients shaft = rotor::torque_and_h_force_coefficients(blade_, in, ti.thrust_coefficient, 0.0);
   const double h = shaft.h_force * force_scale;
   o.loads.force_body_N = o.thrust_N * p_.thrust_axis_body;
-  if (edge > 0.0) o.loads.force_body_N -= (h / edge) * edgewise;
+  if (x.edge_mps > 0.0) o.loads.force_body_N -= (h / x.edge_mps) * x.edgewise;
   o.loads.moment_body_Nm = p_.hub_body_m.cross(o.loads.force_body_N);
   o.torque_Nm = shaft.torque * force_scale * p_.blades.radius_m;
-  o.power_W = o.torque_Nm * omega;
+  o.power_W = o.torque_Nm * x.omega_rad_s;
   return o;
 }
 

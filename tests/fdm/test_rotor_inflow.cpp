@@ -1,6 +1,7 @@
 // Induced velocity (spec 2.63-2.94): the momentum-theory limits, continuity through the regions,
 // and robustness (no NaN at hover, at zero thrust, in vertical descent).
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -148,6 +149,39 @@ TEST(RotorInflow, GlauertNonUniformInflow) {
   const GlauertInflow cruise = glauert_inflow(0.005, 0.25, -0.02);
   EXPECT_NEAR(cruise.lambda_1c, 0.005 * std::tan(std::atan(0.25 / 0.025) / 2.0), 1e-12);
   EXPECT_TRUE(std::isfinite(glauert_inflow(0.0, 0.0, 0.0).lambda_1c));
+}
+
+TEST(RotorInflow, TwoRotorsSolvedTogetherAreEachSolvedAlone) {
+  // The main and tail rotors' solutions in one loop (RotorSystem) must give each rotor's own
+  // solution to the bit: each lane takes the same Newton steps, stopping at its own test. Random
+  // collectives, advance ratios (beyond the held mu = 1), climbs and descents (the regula falsi's
+  // region, where the pair falls back to one by one), in and out of ground effect, and exact hover.
+  BladeParameters main_blade, tail_blade;
+  main_blade.solidity = 0.032, main_blade.twist_rad = -0.1, main_blade.lock_number = 6.0;
+  tail_blade.solidity = 0.11, tail_blade.twist_rad = 0.0;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> theta(-0.1, 0.35), mu(0.0, 1.2), mu_z(-0.1, 0.1), rate(-0.02, 0.02);
+  const auto draw = [&](int k) {
+    BladeInputs in;
+    in.theta_0_rad = theta(rng);
+    in.mu = k % 7 == 0 ? 0.0 : mu(rng);
+    in.mu_z = k % 5 == 0 ? 0.0 : mu_z(rng);
+    in.p_bar = rate(rng);
+    in.ground_effect = k % 3 == 0 ? 0.85 : 1.0;
+    return in;
+  };
+  int both_by_newton = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const BladeInputs a = draw(k), b = draw(k / 2);
+    const auto [ta, tb] = solve_thrust_and_inflow(main_blade, a, tail_blade, b);
+    const ThrustInflow alone_a = solve_thrust_and_inflow(main_blade, a), alone_b = solve_thrust_and_inflow(tail_blade, b);
+    EXPECT_EQ(ta.thrust_coefficient, alone_a.thrust_coefficient) << k;
+    EXPECT_EQ(ta.lambda_0, alone_a.lambda_0) << k;
+    EXPECT_EQ(tb.thrust_coefficient, alone_b.thrust_coefficient) << k;
+    EXPECT_EQ(tb.lambda_0, alone_b.lambda_0) << k;
+    both_by_newton += a.mu_z <= 0.0 && b.mu_z <= 0.0 && alone_a.lambda_0 > 0.0 && alone_b.lambda_0 > 0.0;
+  }
+  EXPECT_GT(both_by_newton, 500);  // the lanes' loop itself was exercised, not only the fallback
 }
 
 }  // namespace

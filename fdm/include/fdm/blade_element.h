@@ -31,6 +31,8 @@
 //    negligible for any reasonable delta_2. We read it as a polynomial in the blade's mean angle of
 //    attack alpha_m = 6 C_T / (sigma a): delta = delta_0 + delta_1 alpha_m + delta_2 alpha_m^2.
 
+#include <array>
+
 namespace fdm::rotor {
 
 enum class Rotation { CounterClockwise, Clockwise };  // seen from above (from -z of the rotor axes)
@@ -102,6 +104,12 @@ struct ThrustInflow {
   double lambda_0 = 0.0;
 };
 ThrustInflow solve_thrust_and_inflow(const BladeParameters& b, BladeInputs in);
+/// Two rotors' solutions at once (a helicopter's main and tail rotor): each is its own call's above
+/// to the bit. Where both are without descent (Newton's case) their iterations run in one loop, a
+/// step of each per pass, so that the processor overlaps the two serial chains of square roots
+/// and divisions instead of running one after the other.
+std::array<ThrustInflow, 2> solve_thrust_and_inflow(const BladeParameters& b0, const BladeInputs& in0,
+                                                    const BladeParameters& b1, const BladeInputs& in1);
 /// delta at this thrust.
 double profile_drag(const BladeParameters& b, double thrust_coefficient);
 /// C_Q from the energy balance (see above), with the flapping of this state, and the profile

@@ -50,6 +50,22 @@ class MainRotor {
   double disc_area_m2() const { return area_; }
   /// The rotor at speed omega (rad/s) in the flight conditions (controls included).
   MainRotorOutput evaluate(const FlightConditions& c, double omega_rad_s) const;
+
+  /// evaluate() in its three parts, for a caller that solves two rotors' inflows together
+  /// (RotorSystem, rotor::solve_thrust_and_inflow of two): the problem the thrust and inflow
+  /// solution is given, then the loads from its out-of-ground-effect result. evaluate() is
+  /// output(c, omega, x, solve_thrust_and_inflow(x.blade, x.in)) for x = solution_inputs(c, omega).
+  struct Solution {
+    bool loaded = false;             // false: the rotor is stopped (below 1 rad/s); nothing to solve
+    Eigen::Matrix3d wind_from_body;  // control-wind axes from body axes
+    rotor::BladeParameters blade;    // with the Lock number at this air density
+    rotor::BladeInputs in;           // lambda_0 and lambda_1c still to be found
+  };
+  Solution solution_inputs(const FlightConditions& c, double omega_rad_s) const;
+  MainRotorOutput output(const FlightConditions& c, double omega_rad_s, const Solution& x,
+                         rotor::ThrustInflow free_air) const;
+  /// What a stopped rotor gives: no load (the spin axis alone).
+  MainRotorOutput unloaded() const;
   /// Blade pitch at the root for Controls::collective (0..1).
   double root_pitch_rad(double collective) const;
   /// The hub's height above the terrain below it (infinite without terrain): the ground effect's z.

@@ -50,6 +50,8 @@ class RotorSystem final : public ForceModel {
   const RotorDrive& drive() const { return drive_; }
 
  private:
+  /// Both rotors' outputs at main rotor speed omega (the drive's and the sum's left empty).
+  Output rotors(const FlightConditions& c, double omega_rad_s) const;
   static RotorDriveState drive_state(std::span<const double> continuous, std::span<const double> discrete);
   MainRotor main_;
   TailRotor tail_;

@@ -33,6 +33,18 @@ class TailRotor {
   const TailRotorParameters& parameters() const { return p_; }
   /// At main rotor speed omega (rad/s).
   TailRotorOutput evaluate(const FlightConditions& c, double main_rotor_omega_rad_s) const;
+  /// evaluate() in its parts, as MainRotor's: output(c, x, solve_thrust_and_inflow(blade(), x.in))
+  /// for x = solution_inputs(c, omega).
+  struct Solution {
+    bool loaded = false;       // false: stopped (below 1 rad/s), no load
+    double omega_rad_s = 0.0;  // its own speed
+    Eigen::Vector3d edgewise = Eigen::Vector3d::Zero();  // the hub velocity in the disc plane, body axes
+    double edge_mps = 0.0;     // its magnitude
+    rotor::BladeInputs in;     // lambda_0 still to be found
+  };
+  Solution solution_inputs(const FlightConditions& c, double main_rotor_omega_rad_s) const;
+  TailRotorOutput output(const FlightConditions& c, const Solution& x, rotor::ThrustInflow ti) const;
+  const rotor::BladeParameters& blade() const { return blade_; }
   double root_pitch_rad(double pedal) const;
 
  private:
