@@ -2,10 +2,13 @@
 // What the pilot types or does with the mouse while that window has the focus arrives through the
 // platform's path (QTest on the QWindow goes through QWindowSystemInterface, so the shortcut map
 // sees it first), as it does when the focus is on a widget: the menus' shortcuts, the look keys
-// and a drag in the cockpit.
+// and a drag in the cockpit. Floating a dock beside that window leaves it drawing, and the frame
+// it hands a screenshot carries the HUD.
+#include <QDockWidget>
 #include <QGuiApplication>
 #include <QMouseEvent>
 #include <QOpenGLWindow>
+#include <QScreen>
 #include <QTest>
 
 #include "flightsim/window/scene_view.h"
@@ -61,6 +64,72 @@ TEST_F(WindowTest, TheLookKeysAndADragInTheViewsNativeWindowTurnTheHead) {
   // 20 deg takes 0.22 s at the hat rate; 5 s is the stall allowance of a loaded machine.
   EXPECT_TRUE(wait_until([&] { return view.view_parameters().cockpit_yaw_deg < yaw1 - 20.0; }, 5000));
   QTest::keyRelease(view_window, Qt::Key_Left, Qt::ShiftModifier);
+}
+
+// Pixels of the HUD's green (60, 255, 90; scene_view.cpp), antialiased edges included: brighter and
+// greener than any grass the scene draws (at most about 150 in green at noon).
+int hud_pixels(const QImage& img) {
+  int n = 0;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      const QColor c = img.pixelColor(x, y);
+      n += c.green() > 200 && c.red() < 140 && c.blue() < 160;
+    }
+  return n;
+}
+
+TEST_F(WindowTest, TheFrameGrabbedForAScreenshotCarriesTheHud) {
+  window::MainWindow& w = open();
+  window::SceneView& view = *w.scene_view();
+  ASSERT_TRUE(wait_until([&] { return view.frames() > 3; }, 5000));
+  view.set_hud(false);
+  const QImage without = view.grab_frame();
+  view.set_hud(true);
+  const QImage with = view.grab_frame();
+  ASSERT_FALSE(with.isNull()) << "no frame: the view has no GL surface";
+  with.save("window_hud_frame.png");  // in the build folder, to look at
+  // Four lines of text at 24 px and the horizon line: some thousands of pixels at 1280 x 720.
+  EXPECT_GT(hud_pixels(with), 1000);
+  EXPECT_LT(hud_pixels(without), 50);
+}
+
+// A dock floated out over the view and docked back: the view's native window keeps drawing the
+// scene (sky at the top, ground at the bottom) throughout, and the FDM keeps flying.
+TEST_F(WindowTest, ADockFloatedOverTheNativeViewAndDockedBackLeavesItDrawing) {
+  window::MainWindow& w = open();
+  window::SceneView& view = *w.scene_view();
+  auto* dock = w.findChild<QDockWidget*>("plots_dock");
+  ASSERT_NE(dock, nullptr);
+  int shots = 0;
+  auto drawing = [&](const char* when) {
+    const std::uint64_t before = view.frames();
+    EXPECT_TRUE(wait_until([&] { return view.frames() > before + 3; }, 5000)) << when << ": no new frames";
+    const QImage img = view.grab_frame();
+    ASSERT_FALSE(img.isNull()) << when;
+    const RegionStats sky = stats(img, QRect(0, 0, img.width(), img.height() / 5));
+    const RegionStats ground = stats(img, QRect(0, img.height() * 4 / 5, img.width(), img.height() / 5));
+    EXPECT_GT(sky.blue_fraction, 0.5) << when << ": mean rgb at the top " << sky.r << " " << sky.g << " " << sky.b;
+    // The runway below (the chase view on the runway), the sky above: not sky at the bottom, and
+    // the whole frame far from uniform.
+    EXPECT_LT(ground.blue_fraction, 0.1) << when << ": sky at the bottom";
+    EXPECT_GT(stats(img, img.rect()).luma_sd, 25.0) << when << ": the frame is nearly uniform";
+    img.save(QString("window_dock_%1.png").arg(++shots));  // in the build folder, to look at
+  };
+  view.set_view(scene::View::Chase);
+  drawing("docked");
+  dock->show();
+  dock->setFloating(true);
+  const QPoint view_origin = view.mapToGlobal(QPoint(0, 0));
+  dock->setGeometry(view_origin.x() + 100, view_origin.y() + 100, 400, 300);  // over the view's window
+  QTest::qWait(200);
+  drawing("with the dock floating over it");
+  QGuiApplication::primaryScreen()->grabWindow(0).save("window_dock_screen.png");  // the X screen, to look at
+  dock->setFloating(false);
+  QTest::qWait(200);
+  drawing("docked back");
+  EXPECT_FALSE(dock->isFloating());
+  ASSERT_NE(w.session(), nullptr);
+  EXPECT_EQ(w.session()->runtime().snapshot().run_state, fdm::rt::RunState::Running);
 }
 
 }  // namespace

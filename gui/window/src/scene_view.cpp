@@ -5,6 +5,8 @@
 
 #include <QCoreApplication>
 #include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QOpenGLWindow>
 #include <QPainter>
 #include <QVBoxLayout>
@@ -185,6 +187,13 @@ void SceneView::prepare_shaders() {
 // Green flight data over the view: airspeed, altitude, heading, climb, and a horizon line.
 void SceneView::draw_hud(QPaintDevice& device) {
   const fdm::InstrumentData& in = snapshot_.instruments;
+  // OSG sets the pixel-unpack state for its texture uploads and leaves it; Qt's glyph cache
+  // uploads under whatever is set and expects GL's defaults: without them the HUD's figures came
+  // out smeared. OSG does not track this state (it sets it before every upload), so it is safe
+  // to put back here, unlike the state the platform notes say not to reset.
+  QOpenGLFunctions* gl = QOpenGLContext::currentContext()->functions();
+  gl->glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  gl->glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   QPainter p(&device);
   p.setRenderHint(QPainter::Antialiasing);
   const QColor green(60, 255, 90);
@@ -194,7 +203,11 @@ void SceneView::draw_hud(QPaintDevice& device) {
   f.setBold(true);
   p.setFont(f);
   const int w = device.width(), h = device.height();
-  auto text = [](Shown v, int digits = 0) { return QString("%1 %2").arg(v.value, 0, 'f', digits).arg(v.unit); };
+  auto text = [](Shown v, int digits = 0) {
+    // What rounds to zero shows as 0, not -0 (a climb of -0.2 ft/min at rest).
+    const double shown = std::abs(v.value) < 0.5 * std::pow(10.0, -digits) ? 0.0 : v.value;
+    return QString("%1 %2").arg(shown, 0, 'f', digits).arg(v.unit);
+  };
   p.drawText(QRect(w / 2 - 300, h / 2 - 20, 160, 40), Qt::AlignRight | Qt::AlignVCenter,
              text(speed(in.indicated_airspeed_mps, units_)));
   p.drawText(QRect(w / 2 + 140, h / 2 - 20, 160, 40), Qt::AlignLeft | Qt::AlignVCenter,
