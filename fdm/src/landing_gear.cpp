@@ -7,6 +7,8 @@
 
 #include <Eigen/Geometry>
 
+#include "fdm/ground_plane.h"
+
 namespace fdm {
 
 namespace {
@@ -81,30 +83,24 @@ GearContact LandingGearLeg::evaluate(const FlightConditions& c, std::span<const 
   // The terrain under the unloaded wheel, unless the wheel is above the highest ground: in
   // flight the leg stops here, before the frames below.
   if (above_highest_ground(c)) return g;
-  const double h = c.position.height_m;
   const Eigen::Matrix3d T_ned_from_body = c.T_body_from_ned.transpose();
   const Eigen::Vector3d re = T_ned_from_body * p_.contact_body_m;  // NED from the body origin
-  const Geodetic w = geodetic_at_offset(c, re);
-  const TerrainSample ts = c.terrain->at(w);
-  if (ts.surface == Surface::Water) return g;  // flotation is not the wheels' business
-  // Above the ground vertically is above its plane along the normal too (for any slope below
-  // 90 deg): no contact, and none of the work below (the common case in flight).
-  if (w.height_m > ts.elevation_m) return g;
-  Eigen::Vector3d n = ts.normal_ned;
-  const double nn = n.norm();
-  n = (nn > 0.0 && std::isfinite(nn)) ? Eigen::Vector3d(n / nn) : Eigen::Vector3d(0, 0, -1);
-  const Eigen::Vector3d rp(re.x(), re.y(), h - ts.elevation_m);  // a point of the ground plane
+  // The plane kept at the step's start (ground_plane.h), or the terrain asked now.
+  const LocalGround ground = ground_under(c, re, d.subspan(kGroundPlane, kGroundPlaneSize));
+  if (ground.surface == Surface::Water) return g;  // flotation is not the wheels' business
+  const Eigen::Vector3d& n = ground.normal_ned;
+  // (2.206): the unloaded wheel is s_e above the plane (along its normal); above it, no contact
+  // and none of the work below (the common case in flight).
+  const double se = ground.height_along_normal_m(re);
+  if (!(se < 0.0) || !std::isfinite(se)) return g;
 
-  // (2.206): with the strut's unit vector e_s (down the strut), the unloaded wheel is s_e above the
-  // plane; it reaches the plane after moving x = s_e / (n . e_s) up the strut: u = 1 - x / L.
-  // Beyond the stroke the strut bottoms (the stop below); without one, and beyond the strut's top
-  // (u < 0), the spring goes on linearly.
+  // (2.207): with the strut's unit vector e_s (down the strut), the wheel reaches the plane after
+  // moving x = s_e / (n . e_s) up the strut: u = 1 - x / L. Beyond the stroke the strut bottoms
+  // (the stop below); without one, and beyond the strut's top (u < 0), the spring goes on linearly.
   const Eigen::Vector3d es_body = (p_.contact_body_m - p_.attachment_body_m).normalized();
   const Eigen::Vector3d es = T_ned_from_body * es_body;
   const double n_es = n.dot(es);
   if (!(n_es < -1e-6)) return g;  // strut parallel to the ground or pointing away from it
-  const double se = n.dot(re - rp);
-  if (!(se < 0.0) || !std::isfinite(se)) return g;  // the wheel is above the ground
 
   const Eigen::Vector3d omega = c.omega_air_body_rps;  // relative to the Earth
   const Eigen::Vector3d vel_body = c.T_body_from_ned * c.vel_ned_mps;
@@ -142,7 +138,7 @@ GearContact LandingGearLeg::evaluate(const FlightConditions& c, std::span<const 
   const Eigen::Vector3d vt = vc - vc.dot(n) * n;
   g.velocity_ned_mps = vt;
 
-  g.mu = p_.friction.value_or(surface_friction(ts.surface, ts.wet));
+  g.mu = p_.friction.value_or(surface_friction(ground.surface, ground.wet));
   double brake = 0.0;
   if (p_.brake == BrakeGroup::Left) brake = c.controls.brake_left;
   if (p_.brake == BrakeGroup::Right) brake = c.controls.brake_right;
@@ -190,9 +186,11 @@ ForcesMoments LandingGearLeg::compute_with_state(const FlightConditions& c, std:
 }
 
 void LandingGearLeg::update(const FlightConditions& c, std::span<const double>, std::span<double> d, double) const {
-  // In the air: no anchor; the next touchdown sets a new one.
+  // In the air: no anchor and no plane; the next touchdown sets a new one.
   const auto release = [d] { std::fill(d.begin(), d.end(), 0.0); };
   if (above_highest_ground(c)) return release();
+  // The plane under the wheel for the next step's four evaluations, taken here at its start.
+  keep_ground_plane(c, c.T_body_from_ned.transpose() * p_.contact_body_m, d.subspan(kGroundPlane, kGroundPlaneSize));
   const GearContact g = evaluate(c, d);
   if (!g.in_contact || !(g.normal_force_N > 0.0)) return release();
   const double s0 = g.mu.mu_static / p_.breakaway_m;

@@ -5,7 +5,9 @@
 //
 // Contact (2.206)-(2.207): the strut is the segment from its attachment point to the bottom of
 // the unloaded wheel; the ground is the plane of the terrain sample under that wheel (its
-// elevation and normal). The plane is placed in the local NED frame of the body origin, using
+// elevation and normal), taken once per step by update() and kept among the leg's discrete states
+// for the next step's evaluations (ground_plane.h gives the error of that, bounded by the change
+// of slope times the step's travel). The plane is placed in the local NED frame of the body origin, using
 // the body's height above the ellipsoid: over the few metres the gear spans the ellipsoid's
 // curvature moves a wheel by less than a micrometre ((3 m)^2 / 2R), so the ellipsoid is taken as
 // flat under the aircraft. The terrain itself is sampled under each wheel (a heightfield may
@@ -27,6 +29,7 @@
 #include <Eigen/Core>
 
 #include "fdm/force_model.h"
+#include "fdm/ground_plane.h"
 #include "fdm/terrain.h"
 
 namespace fdm {
@@ -110,8 +113,12 @@ class LandingGearLeg final : public ForceModel {
   explicit LandingGearLeg(LandingGearParams p);
   const LandingGearParams& params() const { return p_; }
 
-  // Discrete states: the anchor in ECEF (3), whether it is set (1), whether the tyre slips (1).
-  enum Discrete : std::size_t { kAnchorX, kAnchorY, kAnchorZ, kAnchorSet, kSlipping, kDiscreteCount };
+  // Discrete states: the anchor in ECEF (3), whether it is set (1), whether the tyre slips (1),
+  // the ground's plane under the wheel taken at the step's start (ground_plane.h).
+  enum Discrete : std::size_t {
+    kAnchorX, kAnchorY, kAnchorZ, kAnchorSet, kSlipping, kGroundPlane,
+    kDiscreteCount = kGroundPlane + kGroundPlaneSize
+  };
   std::size_t discrete_state_count() const override { return kDiscreteCount; }
   void initialize(std::span<double> continuous, std::span<double> discrete) const override;
   ForcesMoments compute_with_state(const FlightConditions& c, std::span<const double> continuous,

@@ -1,0 +1,64 @@
+#include "fdm/ground_plane.h"
+
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+#include "fdm/geodesy.h"
+
+namespace fdm {
+
+namespace {
+
+enum Slot : std::size_t { kPointX, kPointY, kPointZ, kNormalX, kNormalY, kNormalZ, kSurfaceTag };
+
+// 0: no plane kept; else 1 + 2 x surface + wet.
+double surface_tag(Surface s, bool wet) { return 1.0 + 2.0 * static_cast<double>(s) + (wet ? 1.0 : 0.0); }
+
+}  // namespace
+
+LocalGround ask_ground_under(const FlightConditions& c, const Eigen::Vector3d& offset_ned_m) {
+  const TerrainSample ts = c.terrain->at(geodetic_at_offset(c, offset_ned_m));
+  LocalGround g;
+  const double nn = ts.normal_ned.norm();
+  if (nn > 0.0 && std::isfinite(nn)) g.normal_ned = ts.normal_ned / nn;
+  // The point of the ground straight below (the ellipsoid taken flat under the vehicle).
+  g.point_ned_m = Eigen::Vector3d(offset_ned_m.x(), offset_ned_m.y(), c.position.height_m - ts.elevation_m);
+  g.surface = ts.surface;
+  g.wet = ts.wet;
+  return g;
+}
+
+void keep_ground_plane(const FlightConditions& c, const Eigen::Vector3d& offset_ned_m, std::span<double> kept) {
+  const LocalGround g = ask_ground_under(c, offset_ned_m);
+  const Eigen::Matrix3d T_ecef_from_ned = Ellipsoid::dcm_ned_from_ecef(c.position).transpose();
+  const Eigen::Vector3d point_ecef = c.pos_ecef_m + T_ecef_from_ned * g.point_ned_m;
+  const Eigen::Vector3d normal_ecef = T_ecef_from_ned * g.normal_ned;
+  for (int i = 0; i < 3; ++i) {
+    kept[kPointX + i] = point_ecef[i];
+    kept[kNormalX + i] = normal_ecef[i];
+  }
+  kept[kSurfaceTag] = surface_tag(g.surface, g.wet);
+}
+
+bool ground_plane_kept(std::span<const double> kept) { return kept.size() == kGroundPlaneSize && kept[kSurfaceTag] >= 1.0; }
+
+LocalGround ground_under(const FlightConditions& c, const Eigen::Vector3d& offset_ned_m, std::span<const double> kept) {
+  if (!ground_plane_kept(kept)) return ask_ground_under(c, offset_ned_m);
+  const Eigen::Matrix3d T_ned_from_ecef = Ellipsoid::dcm_ned_from_ecef(c.position);
+  LocalGround g;
+  // The difference first: both are ~6.4e6 m, and their difference is exact to a nanometre.
+  g.point_ned_m = T_ned_from_ecef * (Eigen::Vector3d(kept[kPointX], kept[kPointY], kept[kPointZ]) - c.pos_ecef_m);
+  g.normal_ned = T_ned_from_ecef * Eigen::Vector3d(kept[kNormalX], kept[kNormalY], kept[kNormalZ]);
+  // Out of reach along the ground (a state set elsewhere): ask.
+  const Eigen::Vector3d r = offset_ned_m - g.point_ned_m;
+  const double along_normal = g.normal_ned.dot(r);
+  if (r.squaredNorm() - along_normal * along_normal > kGroundPlaneReach_m * kGroundPlaneReach_m)
+    return ask_ground_under(c, offset_ned_m);
+  const auto tag = static_cast<int>(kept[kSurfaceTag]) - 1;
+  g.surface = static_cast<Surface>(tag / 2);
+  g.wet = tag % 2 == 1;
+  return g;
+}
+
+}  // namespace fdm
