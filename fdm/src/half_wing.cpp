@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "fdm/ground_plane.h"
+
 namespace fdm {
 
 HalfWing::HalfWing(HalfWingData d) : d_(std::move(d)) {
@@ -54,27 +56,43 @@ GroundEffectFactors HalfWing::ground_effect(double height_m) const {
   return {g.lift_factor(h_over_b), g.drag_factor.empty() ? 1.0 : g.drag_factor(h_over_b)};
 }
 
-double HalfWing::height_above_ground_m(const FlightConditions& c) const {
-  constexpr double kInfinity = std::numeric_limits<double>::infinity();
-  if (c.terrain == nullptr) return kInfinity;
+bool HalfWing::beyond_ground_effect(const FlightConditions& c) const {
   // Above the highest ground by more than the factors' reach (and the centre's distance from the
   // origin) the terrain need not be asked.
-  if (c.position.height_m - centre_distance_m_ - c.terrain->highest_elevation_m() > ground_effect_reach_m_)
-    return kInfinity;
-  const Eigen::Vector3d r_ned = c.T_body_from_ned.transpose() * d_.aerodynamic_centre_body_m;
-  const Geodetic ac = geodetic_at_offset(c, r_ned);
-  return ac.height_m - c.terrain->at(ac).elevation_m;
+  return c.terrain == nullptr ||
+         c.position.height_m - centre_distance_m_ - c.terrain->highest_elevation_m() > ground_effect_reach_m_;
 }
 
-ForcesMoments HalfWing::compute(const FlightConditions& c) const {
+double HalfWing::height_above_ground_m(const FlightConditions& c, std::span<const double> kept) const {
+  if (beyond_ground_effect(c)) return std::numeric_limits<double>::infinity();
+  const Eigen::Vector3d r_ned = c.T_body_from_ned.transpose() * d_.aerodynamic_centre_body_m;
+  if (!ground_plane_kept(kept)) {  // the terrain asked now, as before planes were kept
+    const Geodetic ac = geodetic_at_offset(c, r_ned);
+    return ac.height_m - c.terrain->at(ac).elevation_m;
+  }
+  // The plane kept at the step's start (ground_plane.h): the height straight above it.
+  const LocalGround g = ground_under(c, r_ned, kept);
+  return g.height_along_normal_m(r_ned) / -g.normal_ned.z();
+}
+
+ForcesMoments HalfWing::compute_with_state(const FlightConditions& c, std::span<const double>,
+                                           std::span<const double> discrete, std::span<double>) const {
   const LocalFlow flow = local_flow(c, d_.aerodynamic_centre_body_m);
   GroundEffectFactors ge;
   if (!d_.ground_effect.lift_factor.empty()) {
-    const double h = height_above_ground_m(c);
+    const double h = height_above_ground_m(c, discrete);
     ge = h == std::numeric_limits<double>::infinity() ? far_factors_ : ground_effect(h);
   }
   return surface_forces(flow, coefficients(d_.tables.angles_read(flow), c.controls, ge), d_.area_m2, d_.chord_m,
                         d_.aerodynamic_centre_body_m);
+}
+
+ForcesMoments HalfWing::compute(const FlightConditions& c) const { return compute_with_state(c, {}, {}, {}); }
+
+void HalfWing::update(const FlightConditions& c, std::span<const double>, std::span<double> d, double) const {
+  // Within the ground effect's reach, the plane under the aerodynamic centre for the next step.
+  if (d_.ground_effect.lift_factor.empty() || beyond_ground_effect(c)) return std::fill(d.begin(), d.end(), 0.0);
+  keep_ground_plane(c, c.T_body_from_ned.transpose() * d_.aerodynamic_centre_body_m, d);
 }
 
 }  // namespace fdm

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "fdm/ground_plane.h"
+#include "fdm/half_wing.h"
 #include "fdm/heightfield_terrain.h"
 #include "fdm/landing_gear.h"
 #include "fdm/simulation.h"
@@ -175,6 +176,51 @@ TEST(GroundPlane, FlatGroundThroughTheKeptPlane) {
   // 1e-8 m: ECEF's rounding (ulp(6.4e6 m) = 1e-9 m, a few of them).
   EXPECT_NEAR(leg.evaluate(c1, d).compression_m, leg.evaluate(c1, unset()).compression_m, sag_m + 1e-8);
   EXPECT_NEAR(leg.evaluate(c1, d).compression_m, 0.1, sag_m + 1e-8);
+}
+
+// The half-wing's ground effect reads the plane kept under its aerodynamic centre: within the
+// triangle, the height it gives is the asked one to the placement's 1e-3 (the first test), so
+// the forces agree to the factors' slopes times that.
+TEST(GroundPlane, TheGroundEffectReadsTheKeptPlane) {
+  fdm::HalfWingData w;
+  w.aerodynamic_centre_body_m = Vector3d(0.2, 2.5, -0.3);
+  w.area_m2 = 8.0;
+  w.chord_m = 1.5;
+  w.tables.lift = fdm::Table1D({-0.5, 0.5}, {-2.5, 2.5});
+  w.tables.drag = fdm::Table1D({-0.5, 0.5}, {0.08, 0.08});
+  w.ground_effect.lift_factor = fdm::Table1D({0.0, 1.0}, {1.2, 1.0});  // slope 0.2 per span
+  w.ground_effect.drag_factor = fdm::Table1D({0.0, 1.0}, {0.5, 1.0});  // 0.5 per span
+  w.ground_effect.span_m = 10.0;
+  w.ground_effect.zero_lift_drag = 0.03;
+  const fdm::HalfWing wing(w);
+  ASSERT_EQ(wing.discrete_state_count(), fdm::kGroundPlaneSize);
+  const Edge e = sharpest_edge();
+  const fdm::Environment env = on_field();
+  const auto flying = [&](const Vector2d& en) {  // 3 m above the ground, 30 m/s, 6 deg nose up
+    fdm::InitialConditions ic;
+    ic.position = field().geodetic_from_local(en, field().height_at(en) + 3.0);
+    ic.attitude.heading_rad = std::atan2(e.across.x(), e.across.y());
+    ic.attitude.pitch_rad = 0.1;
+    ic.vel_ned_mps = Vector3d(e.across.y(), e.across.x(), 0.0) * kRoll_mps;
+    return fdm::flight_conditions(fdm::initial_state(ic, env), env);
+  };
+  const Vector2d start = e.on_diagonal_en_m - 3.0 * e.across;  // the centre 2.5 m aside: still in ACD
+  std::vector<double> d(fdm::kGroundPlaneSize, 0.0);
+  wing.update(flying(start), {}, d, kStep_s);
+  ASSERT_TRUE(fdm::ground_plane_kept(d));
+  const fdm::FlightConditions c1 = flying(start - 0.3 * e.across);
+  const Vector3d kept = wing.compute_with_state(c1, {}, d, {}).force_body_N, asked = wing.compute(c1).force_body_N;
+  // dk/dh: 0.02 and 0.05 per metre; the factors at least 0.5; the height within |g| 0.3 m 1e-3.
+  const double dh_m = e.g_before.norm() * 0.3 * 1e-3 + 1e-8;
+  EXPECT_LE((kept - asked).norm(), asked.norm() / 0.5 * (0.02 + 0.05) * dh_m + 1e-9 * asked.norm());
+  // The ground effect is there to be read: 3 m up, k_L about 1.14, not the far 1.
+  EXPECT_GT(wing.ground_effect(3.0).lift, 1.1);
+  // Out of the ground effect's reach the update keeps no plane.
+  fdm::InitialConditions high;
+  high.position = field().geodetic_from_local(start, field().highest_elevation_m() + 500.0);
+  high.vel_ned_mps = Vector3d(kRoll_mps, 0, 0);
+  wing.update(fdm::flight_conditions(fdm::initial_state(high, env), env), {}, d, kStep_s);
+  EXPECT_FALSE(fdm::ground_plane_kept(d));
 }
 
 }  // namespace

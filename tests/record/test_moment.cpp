@@ -129,15 +129,15 @@ TEST(Moment, CaptureHoldsEveryInternalStateOfTheC172) {
   ASSERT_TRUE(fdm::rt::capture(sim, {}, m));
   EXPECT_EQ(m.step, 400u);
   EXPECT_EQ(m.discrete_count, sim.vehicle().discrete_state_count());
-  // Three legs of twelve (anchor, set, slipping, the ground's plane: fdm/ground_plane.h), the
-  // engine, and the flap actuator (driven, position).
-  EXPECT_EQ(m.discrete_count, 39u);
+  // Three legs of twelve (anchor, set, slipping, the ground's plane: fdm/ground_plane.h), two
+  // half-wings of seven (the ground's plane), the engine, and the flap actuator (driven, position).
+  EXPECT_EQ(m.discrete_count, 53u);
   EXPECT_EQ(m.tank_count, 2u);
   EXPECT_EQ(m.fuel_kg[0], sim.fuel_kg()[0]);
   EXPECT_LT(m.fuel_kg[0] + m.fuel_kg[1], f.start().fuel_total_kg());  // it burnt fuel
   EXPECT_TRUE(fdm::rt::misfit(sim, m).empty());
-  m.discrete_count = 38;
-  EXPECT_NE(fdm::rt::misfit(sim, m).find("38 discrete component states, the vehicle 39"), std::string::npos);
+  m.discrete_count = 52;
+  EXPECT_NE(fdm::rt::misfit(sim, m).find("52 discrete component states, the vehicle 53"), std::string::npos);
 }
 
 // A moment carries the fuel, not the mass properties: restoring recomputes them from the fuel,

@@ -22,10 +22,13 @@
 //   C_L = k_L (C_L(alpha) + dC_L,flap) + dC_L,aileron
 //   C_D = C_D0 + k_D (C_D(alpha) - C_D0 + dC_D,flap) + dC_D,aileron
 // Not modelled: stall hysteresis.
+#include <span>
+
 #include <Eigen/Core>
 
 #include "fdm/aero_surface.h"
 #include "fdm/force_model.h"
+#include "fdm/ground_plane.h"
 
 namespace fdm {
 
@@ -56,7 +59,14 @@ struct GroundEffectFactors {
 class HalfWing final : public ForceModel {
  public:
   explicit HalfWing(HalfWingData d);  // throws std::invalid_argument for a negative area or chord
-  ForcesMoments compute(const FlightConditions& c) const override;
+  ForcesMoments compute(const FlightConditions& c) const override;  // the terrain asked now
+  /// Discrete states: the ground's plane under the aerodynamic centre, taken at the step's start
+  /// within the ground effect's reach (ground_plane.h), for the ground effect's height.
+  std::size_t discrete_state_count() const override { return kGroundPlaneSize; }
+  ForcesMoments compute_with_state(const FlightConditions& c, std::span<const double> continuous,
+                                   std::span<const double> discrete, std::span<double> continuous_dot) const override;
+  void update(const FlightConditions& c, std::span<const double> continuous, std::span<double> discrete,
+              double dt_s) const override;
   double flap_travel_rad() const override { return d_.max_flap_rad; }
   void add_deflections(const Controls& positions, SurfaceDeflections& d) const override;
 
@@ -70,8 +80,10 @@ class HalfWing final : public ForceModel {
   const HalfWingData& data() const { return d_; }
 
  private:
-  /// The height of the aerodynamic centre above the terrain under it (+inf without a terrain).
-  double height_above_ground_m(const FlightConditions& c) const;
+  /// The height of the aerodynamic centre above the terrain under it (+inf without a terrain or
+  /// beyond the ground effect's reach): the kept plane's, or the terrain asked when none is kept.
+  double height_above_ground_m(const FlightConditions& c, std::span<const double> kept) const;
+  bool beyond_ground_effect(const FlightConditions& c) const;
   HalfWingData d_;
   // Per-wing constants of height_above_ground_m's early exit, computed once at construction.
   double centre_distance_m_ = 0.0;    // |r_AC|

@@ -19,7 +19,7 @@
 
 namespace fdm::rt {
 
-inline constexpr std::size_t kMaxDiscreteStates = 64;  // the C172: 3 legs x 12, 1 engine, 2 flap actuator
+inline constexpr std::size_t kMaxDiscreteStates = 64;  // the C172: 3 legs x 12, 2 half-wings x 7, 1 engine, 2 flap actuator
 inline constexpr std::size_t kMaxFuelTanks = 8;
 
 struct Moment {
