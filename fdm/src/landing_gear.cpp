@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include "fdm/geodesy.h"
 #include "fdm/ground_plane.h"
 
 namespace fdm {
@@ -52,6 +53,7 @@ LandingGearLeg::LandingGearLeg(LandingGearParams p) : p_(std::move(p)) {
     bad("the bristle damping ratio must be >= 0");
   if (!(p_.stick_speed_mps > 0.0) || !std::isfinite(p_.stick_speed_mps)) bad("the stick speed must be positive");
   const double strut_m = (p_.contact_body_m - p_.attachment_body_m).norm();
+  strut_unit_body_ = (p_.contact_body_m - p_.attachment_body_m).normalized();
   if (p_.stroke_m && !(*p_.stroke_m > 0.0 && *p_.stroke_m <= strut_m))
     bad("the stroke must be positive and no longer than the strut");
 }
@@ -97,7 +99,7 @@ GearContact LandingGearLeg::evaluate(const FlightConditions& c, std::span<const 
   // (2.207): with the strut's unit vector e_s (down the strut), the wheel reaches the plane after
   // moving x = s_e / (n . e_s) up the strut: u = 1 - x / L. Beyond the stroke the strut bottoms
   // (the stop below); without one, and beyond the strut's top (u < 0), the spring goes on linearly.
-  const Eigen::Vector3d es_body = (p_.contact_body_m - p_.attachment_body_m).normalized();
+  const Eigen::Vector3d& es_body = strut_unit_body_;
   const Eigen::Vector3d es = T_ned_from_body * es_body;
   const double n_es = n.dot(es);
   if (!(n_es < -1e-6)) return g;  // strut parallel to the ground or pointing away from it
@@ -125,7 +127,10 @@ GearContact LandingGearLeg::evaluate(const FlightConditions& c, std::span<const 
 
   // The wheel's rolling direction: body x turned by the steering about the strut, in the plane.
   const double steer = std::clamp(c.controls.yaw, -1.0, 1.0) * p_.max_steer_rad;
-  const Eigen::Vector3d fwd_body = Eigen::AngleAxisd(steer, es_body) * Eigen::Vector3d::UnitX();
+  // Straight ahead (most legs, and the nose wheel without pedal), body x itself: the rotation by
+  // 0 is the identity, to the bit.
+  const Eigen::Vector3d fwd_body =
+      steer == 0.0 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d(Eigen::AngleAxisd(steer, es_body) * Eigen::Vector3d::UnitX());
   const Eigen::Vector3d f = T_ned_from_body * fwd_body;
   Eigen::Vector3d er = f - f.dot(n) * n;
   if (er.norm() < 1e-6) er = n.unitOrthogonal();  // nose straight down: any direction
@@ -151,7 +156,9 @@ GearContact LandingGearLeg::evaluate(const FlightConditions& c, std::span<const 
   const double slip_speed = g.locked ? vt.norm() : std::abs(vl);
   g.slipping = anchored ? d[kSlipping] > 0.5 : slip_speed > p_.stick_speed_mps;
   if (anchored) {
-    const Eigen::Matrix3d T_ned_from_ecef = T_ned_from_body * c.T_ecef_from_body.transpose();
+    // The NED frame's rotation from the position's trig (T_ned_from_body T_body_from_ecef to
+    // rounding), without the 3x3 product.
+    const Eigen::Matrix3d T_ned_from_ecef = Ellipsoid::dcm_ned_from_ecef(c.position);
     const Eigen::Vector3d off = T_ned_from_ecef * (g.contact_ecef_m - Eigen::Vector3d(d[kAnchorX], d[kAnchorY], d[kAnchorZ]));
     g.anchor_offset_ned_m = off - off.dot(n) * n;
   }
@@ -165,7 +172,8 @@ GearContact LandingGearLeg::evaluate(const FlightConditions& c, std::span<const 
   double fr = -(s0 * g.anchor_offset_ned_m.dot(er) + s1 * vr);
   double fl = -(s0 * g.anchor_offset_ned_m.dot(el) + s1 * vl);
   if (!g.locked) fr = std::clamp(fr, -g.mu_rolling_limit, g.mu_rolling_limit);
-  const double mag = std::hypot(fr, fl);
+  // Per unit normal force, of order mu: no overflow for hypot to guard against.
+  const double mag = std::sqrt(fr * fr + fl * fl);
   if (mag > mu_t) {
     fr *= mu_t / mag;
     fl *= mu_t / mag;
@@ -212,7 +220,7 @@ void LandingGearLeg::update(const FlightConditions& c, std::span<const double>, 
   const double slip_speed = g.locked ? vt.norm() : std::abs(vt.dot(g.lateral_ned));
   if (slipping && slip_speed < p_.stick_speed_mps) slipping = false;
 
-  const Eigen::Matrix3d T_ecef_from_ned = c.T_ecef_from_body * c.T_body_from_ned;
+  const Eigen::Matrix3d T_ecef_from_ned = Ellipsoid::dcm_ned_from_ecef(c.position).transpose();
   const Eigen::Vector3d anchor = g.contact_ecef_m - T_ecef_from_ned * (dr * g.rolling_ned + dl * g.lateral_ned);
   d[kAnchorX] = anchor.x();
   d[kAnchorY] = anchor.y();

@@ -135,6 +135,7 @@ class LandingGearLeg final : public ForceModel {
   /// No terrain, or the unloaded wheel more than 1 m above the terrain's highest point: no contact.
   bool above_highest_ground(const FlightConditions& c) const;
   LandingGearParams p_;
+  Eigen::Vector3d strut_unit_body_;  // e_s in body axes, down the strut (a constant of the leg)
 };
 
 }  // namespace fdm
