@@ -66,19 +66,30 @@ TEST_F(WindowTest, TheLookKeysAndADragInTheViewsNativeWindowTurnTheHead) {
   QTest::keyRelease(view_window, Qt::Key_Left, Qt::ShiftModifier);
 }
 
-// Pixels of the HUD's green (60, 255, 90; scene_view.cpp), antialiased edges included: brighter and
-// greener than any grass the scene draws (at most about 150 in green at noon).
+// Pixels of the HUD's green (60, 255, 90; scene_view.cpp) without their antialiased edges:
+// brighter and greener than any grass the scene draws (at most about 150 in green at noon).
+bool hud_green(const QColor& c) { return c.green() > 200 && c.red() < 140 && c.blue() < 160; }
+
 int hud_pixels(const QImage& img) {
   int n = 0;
   for (int y = 0; y < img.height(); ++y)
-    for (int x = 0; x < img.width(); ++x) {
-      const QColor c = img.pixelColor(x, y);
-      n += c.green() > 200 && c.red() < 140 && c.blue() < 160;
-    }
+    for (int x = 0; x < img.width(); ++x) n += hud_green(img.pixelColor(x, y));
   return n;
 }
 
-TEST_F(WindowTest, TheFrameGrabbedForAScreenshotCarriesTheHud) {
+// Intersection over union of the HUD's pixels in two images of one size.
+double hud_overlap(const QImage& a, const QImage& b) {
+  int both = 0, either = 0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x) {
+      const bool in_a = hud_green(a.pixelColor(x, y)), in_b = hud_green(b.pixelColor(x, y));
+      both += in_a && in_b;
+      either += in_a || in_b;
+    }
+  return either > 0 ? static_cast<double>(both) / either : 0.0;
+}
+
+TEST_F(WindowTest, TheFrameGrabbedForAScreenshotCarriesTheHudAsQtsRasterEngineDrawsIt) {
   window::MainWindow& w = open();
   window::SceneView& view = *w.scene_view();
   ASSERT_TRUE(wait_until([&] { return view.frames() > 3; }, 5000));
@@ -91,6 +102,16 @@ TEST_F(WindowTest, TheFrameGrabbedForAScreenshotCarriesTheHud) {
   // Four lines of text at 24 px and the horizon line: some thousands of pixels at 1280 x 720.
   EXPECT_GT(hud_pixels(with), 1000);
   EXPECT_LT(hud_pixels(without), 50);
+  // The same HUD painted on black by the raster engine: the GL engine's solid pixels must be
+  // mostly the same ones. Measured at rest on the runway (the same figures each run): 0.60-0.61
+  // over the whole HUD; 0.47-0.48 with its figures smeared by OSG's pixel-unpack state (the
+  // lines, which match either way, are half of the pixels). The engines' own differences
+  // (antialiasing, glyph placement) keep it far from 1.
+  QImage raster(with.size(), QImage::Format_RGB32);
+  raster.fill(Qt::black);
+  view.paint_hud(raster);
+  EXPECT_GT(hud_overlap(with, raster), 0.55)
+      << "the HUD's text or lines are not where Qt's raster engine puts them";
 }
 
 // A dock floated out over the view and docked back: the view's native window keeps drawing the

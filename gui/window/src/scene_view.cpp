@@ -168,7 +168,16 @@ void SceneView::paint_gl() {
   cam->setLODScale(fc.lod_scale);  // the tower's zoom must not magnify a coarse terrain level
   viewer_->frame(snapshot_.time_s);
   ++frames_;
-  if (hud_) draw_hud(*surface_);
+  if (hud_) {
+    // OSG sets the pixel-unpack state for its texture uploads and leaves it; Qt's glyph cache
+    // uploads under whatever is set and expects GL's defaults: without them the HUD's figures came
+    // out smeared. OSG does not track this state (it sets it before every upload), so it is safe
+    // to put back here, unlike the state the platform notes say not to reset.
+    QOpenGLFunctions* gl = surface_->context()->functions();
+    gl->glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    gl->glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    paint_hud(*surface_);
+  }
 }
 
 // Once per scene and aircraft, before their first frame: the shaders' errors are found (and
@@ -185,15 +194,8 @@ void SceneView::prepare_shaders() {
 }
 
 // Green flight data over the view: airspeed, altitude, heading, climb, and a horizon line.
-void SceneView::draw_hud(QPaintDevice& device) {
+void SceneView::paint_hud(QPaintDevice& device) const {
   const fdm::InstrumentData& in = snapshot_.instruments;
-  // OSG sets the pixel-unpack state for its texture uploads and leaves it; Qt's glyph cache
-  // uploads under whatever is set and expects GL's defaults: without them the HUD's figures came
-  // out smeared. OSG does not track this state (it sets it before every upload), so it is safe
-  // to put back here, unlike the state the platform notes say not to reset.
-  QOpenGLFunctions* gl = QOpenGLContext::currentContext()->functions();
-  gl->glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  gl->glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   QPainter p(&device);
   p.setRenderHint(QPainter::Antialiasing);
   const QColor green(60, 255, 90);

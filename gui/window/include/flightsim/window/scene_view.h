@@ -65,6 +65,9 @@ class SceneView : public QWidget {
   /// A frame drawn now and read back (the view's pixels for a window screenshot: QWidget::grab
   /// does not see a native child window's). Null before the view is first shown.
   QImage grab_frame();
+  /// The HUD of the snapshot shown, painted on a device (the view's window after each frame; an
+  /// image in the tests, to compare with what the GL paint engine drew).
+  void paint_hud(QPaintDevice& device) const;
 
  signals:
   void view_changed(flightsim::scene::View v);
@@ -84,7 +87,6 @@ class SceneView : public QWidget {
   void paint_gl();
   void request_frame();
   void prepare_shaders();
-  void draw_hud(QPaintDevice& device);
 
   Surface* surface_;  // owned by its container, a child of this widget
   std::unique_ptr<scene::Scene> scene_;
