@@ -110,13 +110,5 @@ Eigen::Matrix3d Ellipsoid::dcm_ned_from_ecef(double lat, double lon) {
   return dcm_ned_from_ecef(g);
 }
 
-Eigen::Matrix3d Ellipsoid::dcm_ned_from_ecef(const GeodeticTrig& g) {
-  const double sl = g.sin_lat, cl = g.cos_lat, so = g.sin_lon, co = g.cos_lon;
-  Eigen::Matrix3d T;
-  T << -sl * co, -sl * so, cl,
-       -so, co, 0.0,
-       -cl * co, -cl * so, -sl;
-  return T;
-}
 
 }  // namespace fdm

@@ -11,6 +11,7 @@ namespace fdm {
 namespace {
 
 enum Slot : std::size_t { kPointX, kPointY, kPointZ, kNormalX, kNormalY, kNormalZ, kSurfaceTag };
+static_assert(kSurfaceTag == kGroundPlaneSize - 1, "ground_plane_kept reads the tag last");
 
 // 0: no plane kept; else 1 + 2 x surface + wet.
 double surface_tag(Surface s, bool wet) { return 1.0 + 2.0 * static_cast<double>(s) + (wet ? 1.0 : 0.0); }
@@ -40,8 +41,6 @@ void keep_ground_plane(const FlightConditions& c, const Eigen::Vector3d& offset_
   }
   kept[kSurfaceTag] = surface_tag(g.surface, g.wet);
 }
-
-bool ground_plane_kept(std::span<const double> kept) { return kept.size() == kGroundPlaneSize && kept[kSurfaceTag] >= 1.0; }
 
 LocalGround ground_under(const FlightConditions& c, const Eigen::Vector3d& offset_ned_m, std::span<const double> kept) {
   if (!ground_plane_kept(kept)) return ask_ground_under(c, offset_ned_m);

@@ -91,7 +91,10 @@ ForcesMoments HalfWing::compute(const FlightConditions& c) const { return comput
 
 void HalfWing::update(const FlightConditions& c, std::span<const double>, std::span<double> d, double) const {
   // Within the ground effect's reach, the plane under the aerodynamic centre for the next step.
-  if (d_.ground_effect.lift_factor.empty() || beyond_ground_effect(c)) return std::fill(d.begin(), d.end(), 0.0);
+  if (d_.ground_effect.lift_factor.empty() || beyond_ground_effect(c)) {
+    if (ground_plane_kept(d)) std::fill(d.begin(), d.end(), 0.0);  // in cruise: none to clear
+    return;
+  }
   keep_ground_plane(c, c.T_body_from_ned.transpose() * d_.aerodynamic_centre_body_m, d);
 }
 

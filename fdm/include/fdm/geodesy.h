@@ -42,7 +42,16 @@ class Ellipsoid {
 
   /// Passive rotation T_ned_from_ecef at a geodetic latitude and longitude.
   static Eigen::Matrix3d dcm_ned_from_ecef(double latitude_rad, double longitude_rad);
-  static Eigen::Matrix3d dcm_ned_from_ecef(const GeodeticTrig& g);
+  /// The same from the trig of the position (inline: the terrain's kept planes turn by it in each
+  /// evaluation, several times per step).
+  static Eigen::Matrix3d dcm_ned_from_ecef(const GeodeticTrig& g) {
+    const double sl = g.sin_lat, cl = g.cos_lat, so = g.sin_lon, co = g.cos_lon;
+    Eigen::Matrix3d T;  // rows: north, east, down in ECEF
+    T(0, 0) = -sl * co, T(0, 1) = -sl * so, T(0, 2) = cl;
+    T(1, 0) = -so, T(1, 1) = co, T(1, 2) = 0.0;
+    T(2, 0) = -cl * co, T(2, 1) = -cl * so, T(2, 2) = -sl;
+    return T;
+  }
 
  private:
   GeodeticTrig to_geodetic_near_centre(const Eigen::Vector3d& r) const;

@@ -52,7 +52,9 @@ LocalGround ask_ground_under(const FlightConditions& c, const Eigen::Vector3d& o
 /// Takes the plane under the point into `kept` (kGroundPlaneSize doubles).
 void keep_ground_plane(const FlightConditions& c, const Eigen::Vector3d& offset_ned_m, std::span<double> kept);
 /// Whether `kept` holds a plane (none before the first update, in the air, after a reset).
-bool ground_plane_kept(std::span<const double> kept);
+inline bool ground_plane_kept(std::span<const double> kept) {
+  return kept.size() == kGroundPlaneSize && kept[kGroundPlaneSize - 1] >= 1.0;  // the surface's tag
+}
 /// The ground under the point: the kept plane when one is kept within reach, else asked now.
 LocalGround ground_under(const FlightConditions& c, const Eigen::Vector3d& offset_ned_m, std::span<const double> kept);
 
