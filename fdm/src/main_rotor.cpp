@@ -69,16 +69,30 @@ MainRotorOutput MainRotor::unloaded() const {
   return o;
 }
 
+void MainRotor::tilts(const Controls& c, double& back, double& right) const {
+  back = cyclic_tilt(c.pitch, p_.cyclic_forward_rad, p_.cyclic_aft_rad);
+  right = cyclic_tilt(c.roll, p_.cyclic_left_rad, p_.cyclic_right_rad);
+}
+
+MainRotor::Swashplate MainRotor::swashplate(const Controls& c) const {
+  Swashplate s;
+  tilts(c, s.back_rad, s.right_rad);
+  s.trig = rotor::tilt_trig(s.back_rad, s.right_rad);
+  return s;
+}
+
 MainRotor::Solution MainRotor::solution_inputs(const FlightConditions& c, double omega) const {
+  return solution_inputs(c, omega, swashplate(c.controls));
+}
+
+MainRotor::Solution MainRotor::solution_inputs(const FlightConditions& c, double omega, const Swashplate& s) const {
   Solution x;
   x.loaded = omega > kMinOmega;
   if (!x.loaded) return x;
 
   // Hub velocity and body rates, body -> rotor -> control -> control-wind (2.101)-(2.108).
   const Eigen::Vector3d v_hub_b = c.vel_air_body_mps + c.omega_air_body_rps.cross(p_.hub_body_m);
-  const double back = cyclic_tilt(c.controls.pitch, p_.cyclic_forward_rad, p_.cyclic_aft_rad);
-  const double right = cyclic_tilt(c.controls.roll, p_.cyclic_left_rad, p_.cyclic_right_rad);
-  const Eigen::Matrix3d control_from_body = rotor::control_from_body(back, right, rotor_from_body_);
+  const Eigen::Matrix3d control_from_body = rotor::control_from_body(s.trig, rotor_from_body_);
   x.wind_from_body = rotor::wind_from_body(Eigen::Vector3d(control_from_body * v_hub_b), control_from_body);
   const Eigen::Vector3d v_cw = x.wind_from_body * v_hub_b;
   const Eigen::Vector3d w_cw = x.wind_from_body * c.omega_air_body_rps;

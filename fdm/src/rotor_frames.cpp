@@ -19,8 +19,16 @@ Eigen::Matrix3d control_from_rotor(double back, double right) {
   return roll * pitch;
 }
 
+TiltTrig tilt_trig(double back, double right) {
+  return {std::cos(back), std::sin(back), std::cos(right), std::sin(right)};
+}
+
 Eigen::Matrix3d control_from_body(double back, double right, const Eigen::Matrix3d& r) {
-  const double cb = std::cos(back), sb = std::sin(back), cr = std::cos(right), sr = std::sin(right);
+  return control_from_body(tilt_trig(back, right), r);
+}
+
+Eigen::Matrix3d control_from_body(const TiltTrig& tilts, const Eigen::Matrix3d& r) {
+  const double cb = tilts.cos_back, sb = tilts.sin_back, cr = tilts.cos_right, sr = tilts.sin_right;
   // control_from_rotor's rows: roll * pitch with its zeros and ones multiplied out.
   const double c[3][3] = {{cb, 0.0, -sb}, {sr * sb, cr, sr * cb}, {cr * sb, -sr, cr * cb}};
   Eigen::Matrix3d t;

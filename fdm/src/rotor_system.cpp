@@ -1,6 +1,8 @@
 #include "fdm/rotor_system.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 
 #include "fdm/units.h"
 
@@ -11,25 +13,37 @@ RotorSystem::RotorSystem(MainRotor main, TailRotor tail, RotorDrive drive, doubl
       initially_running_(running) {}
 
 RotorDriveState RotorSystem::drive_state(std::span<const double> x, std::span<const double> d) {
-  return {x[kRotorOmega], x[kClutchSlip], x[kGovernor], d[0] > 0.5};
+  return {x[kRotorOmega], x[kClutchSlip], x[kGovernor], d[kRunning] > 0.5};
 }
 
 void RotorSystem::initialize(std::span<double> x, std::span<double> d) const {
   x[kRotorOmega] = initial_omega_;
   x[kClutchSlip] = 0.0;
   x[kGovernor] = 0.0;
-  d[0] = initially_running_ ? 1.0 : 0.0;
+  d[kRunning] = initially_running_ ? 1.0 : 0.0;
+  std::fill(d.begin() + kSwashplateKept, d.end(), 0.0);  // none kept
 }
 
 void RotorSystem::initialize_in_flight(std::span<double> x, std::span<double> d) const {
   x[kRotorOmega] = drive_.governed_omega_rad_s();
   x[kClutchSlip] = 0.0;
   x[kGovernor] = 0.0;
-  d[0] = 1.0;
+  d[kRunning] = 1.0;
+  std::fill(d.begin() + kSwashplateKept, d.end(), 0.0);
 }
 
-RotorSystem::Output RotorSystem::rotors(const FlightConditions& c, double omega) const {
-  const MainRotor::Solution m = main_.solution_inputs(c, omega);
+MainRotor::Swashplate RotorSystem::swashplate(const Controls& c, std::span<const double> d) const {
+  MainRotor::Swashplate s;
+  main_.tilts(c, s.back_rad, s.right_rad);
+  const auto same = [](double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); };
+  if (!(d[kSwashplateKept] > 0.5 && same(d[kTiltBack], s.back_rad) && same(d[kTiltRight], s.right_rad)))
+    return main_.swashplate(c);
+  s.trig = {d[kCosBack], d[kSinBack], d[kCosRight], d[kSinRight]};
+  return s;
+}
+
+RotorSystem::Output RotorSystem::rotors(const FlightConditions& c, double omega, std::span<const double> d) const {
+  const MainRotor::Solution m = main_.solution_inputs(c, omega, swashplate(c.controls, d));
   const TailRotor::Solution t = tail_.solution_inputs(c, omega);
   if (!(m.loaded && t.loaded)) return {main_.evaluate(c, omega), tail_.evaluate(c, omega), {}, {}};
   // The two inflows at once: their serial chains overlap (the same numbers as one by one).
@@ -40,7 +54,7 @@ RotorSystem::Output RotorSystem::rotors(const FlightConditions& c, double omega)
 RotorSystem::Output RotorSystem::evaluate(const FlightConditions& c, std::span<const double> x,
                                           std::span<const double> d) const {
   const RotorDriveState s = drive_state(x, d);
-  Output o = rotors(c, s.rotor_omega_rad_s);
+  Output o = rotors(c, s.rotor_omega_rad_s, d);
   const double load = o.main.torque_Nm + o.tail.torque_Nm * tail_.parameters().gear_ratio;
   o.drive = drive_.evaluate(c.controls, c.air, s, load);
 
@@ -65,7 +79,14 @@ ForcesMoments RotorSystem::compute_with_state(const FlightConditions& c, std::sp
 }
 
 void RotorSystem::update(const FlightConditions& c, std::span<const double> x, std::span<double> d, double) const {
-  d[0] = drive_.running_after(c.controls, c.air, drive_state(x, d)) ? 1.0 : 0.0;
+  d[kRunning] = drive_.running_after(c.controls, c.air, drive_state(x, d)) ? 1.0 : 0.0;
+  // The swashplate of this step's controls, kept for the next step: while the cyclic holds still
+  // the next step's four evaluations take its trig from here instead of two sincos each.
+  const MainRotor::Swashplate s = main_.swashplate(c.controls);
+  d[kSwashplateKept] = 1.0;
+  d[kTiltBack] = s.back_rad, d[kTiltRight] = s.right_rad;
+  d[kCosBack] = s.trig.cos_back, d[kSinBack] = s.trig.sin_back;
+  d[kCosRight] = s.trig.cos_right, d[kSinRight] = s.trig.sin_right;
 }
 
 double RotorSystem::fuel_flow_kg_s(const FlightConditions& c, std::span<const double> x,
@@ -80,7 +101,7 @@ void RotorSystem::read(const FlightConditions& c, std::span<const double> x, std
   r.engine_power_W += o.drive.engine.net_power_W;
   r.manifold_pressure_Pa = std::max(r.manifold_pressure_Pa, o.drive.engine.manifold_pressure_Pa);
   r.fuel_flow_kg_s += o.drive.engine.fuel_flow_kg_s;
-  r.engines_running += d[0] > 0.5 ? 1 : 0;
+  r.engines_running += d[kRunning] > 0.5 ? 1 : 0;
   r.rotor_rpm = x[kRotorOmega] / units::rpm_rad_s;
   r.main_rotor_power_W += o.main.power_W;
   r.tail_rotor_power_W += o.tail.power_W;

@@ -15,6 +15,7 @@
 #include "fdm/controls.h"
 #include "fdm/flight_conditions.h"
 #include "fdm/rigid_body.h"
+#include "fdm/rotor_frames.h"
 
 namespace fdm {
 
@@ -62,6 +63,16 @@ class MainRotor {
     rotor::BladeInputs in;           // lambda_0 and lambda_1c still to be found
   };
   Solution solution_inputs(const FlightConditions& c, double omega_rad_s) const;
+  /// The swashplate's tilts back and right for these controls, and their sines and cosines: a
+  /// per-step quantity (the controls hold still through a step).
+  struct Swashplate {
+    double back_rad = 0.0, right_rad = 0.0;
+    rotor::TiltTrig trig;
+  };
+  void tilts(const Controls& c, double& back_rad, double& right_rad) const;
+  Swashplate swashplate(const Controls& c) const;
+  /// The same with the swashplate given: `s` must be swashplate(c.controls) (kept for the step).
+  Solution solution_inputs(const FlightConditions& c, double omega_rad_s, const Swashplate& s) const;
   MainRotorOutput output(const FlightConditions& c, double omega_rad_s, const Solution& x,
                          rotor::ThrustInflow free_air) const;
   /// What a stopped rotor gives: no load (the spin axis alone).

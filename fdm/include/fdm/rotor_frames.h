@@ -22,6 +22,14 @@ Eigen::Matrix3d control_from_rotor(double back_rad, double right_rad);
 /// zeros, which change no sum; test RotorFrames.TheWrittenOutFramesAreEigensProducts). This is the
 /// swashplate's frame from body axes, once per evaluation (two 3x3 products fewer).
 Eigen::Matrix3d control_from_body(double back_rad, double right_rad, const Eigen::Matrix3d& rotor_from_body);
+/// The swashplate tilts' sines and cosines, which control_from_body needs: they depend on the
+/// controls alone, so a step may work them out once (RotorSystem keeps them for the step).
+struct TiltTrig {
+  double cos_back = 1.0, sin_back = 0.0, cos_right = 1.0, sin_right = 0.0;
+};
+TiltTrig tilt_trig(double back_rad, double right_rad);
+/// control_from_body(back, right, rotor_from_body) from tilt_trig(back, right), the same to the bit.
+Eigen::Matrix3d control_from_body(const TiltTrig& tilts, const Eigen::Matrix3d& rotor_from_body);
 /// T(beta) of (2.46) about z by the wind azimuth: x into the relative wind.
 Eigen::Matrix3d wind_from_control(double wind_azimuth_rad);
 /// The same for the hub velocity in control axes (its azimuth; 0 when it has no horizontal part).

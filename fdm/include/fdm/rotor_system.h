@@ -16,12 +16,17 @@ namespace fdm {
 class RotorSystem final : public ForceModel {
  public:
   enum ContinuousState { kRotorOmega, kClutchSlip, kGovernor, kStateCount };
+  /// The engine running (0 or 1), then the swashplate kept for the next step: whether it is kept
+  /// (0 or 1), the tilts it was worked out for and their sines and cosines (MainRotor::Swashplate).
+  enum DiscreteState {
+    kRunning, kSwashplateKept, kTiltBack, kTiltRight, kCosBack, kSinBack, kCosRight, kSinRight, kDiscreteCount
+  };
 
   RotorSystem(MainRotor main, TailRotor tail, RotorDrive drive, double initial_rotor_omega_rad_s = 0.0,
               bool initially_running = false);
 
   std::size_t continuous_state_count() const override { return kStateCount; }
-  std::size_t discrete_state_count() const override { return 1; }  // engine running
+  std::size_t discrete_state_count() const override { return kDiscreteCount; }
   void initialize(std::span<double> continuous, std::span<double> discrete) const override;
   /// Engine running, rotor at the governed speed, clutch engaged.
   void initialize_in_flight(std::span<double> continuous, std::span<double> discrete) const override;
@@ -51,7 +56,10 @@ class RotorSystem final : public ForceModel {
 
  private:
   /// Both rotors' outputs at main rotor speed omega (the drive's and the sum's left empty).
-  Output rotors(const FlightConditions& c, double omega_rad_s) const;
+  Output rotors(const FlightConditions& c, double omega_rad_s, std::span<const double> discrete) const;
+  /// The swashplate for c.controls: the one kept among the discrete states where it was worked out
+  /// for the same tilts (to the bit), else worked out now; the same numbers either way.
+  MainRotor::Swashplate swashplate(const Controls& c, std::span<const double> discrete) const;
   static RotorDriveState drive_state(std::span<const double> continuous, std::span<const double> discrete);
   MainRotor main_;
   TailRotor tail_;
