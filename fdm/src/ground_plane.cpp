@@ -43,7 +43,9 @@ void keep_ground_plane(const FlightConditions& c, const Eigen::Vector3d& offset_
 }
 
 LocalGround ground_under(const FlightConditions& c, const Eigen::Vector3d& offset_ned_m, std::span<const double> kept) {
-  if (!ground_plane_kept(kept)) return ask_ground_under(c, offset_ned_m);
+  // No plane, or a tag no surface has (a moment restored from a damaged file): ask.
+  constexpr double kLastTag = 2.0 * static_cast<double>(Surface::Water) + 2.0;
+  if (!ground_plane_kept(kept) || !(kept[kSurfaceTag] <= kLastTag)) return ask_ground_under(c, offset_ned_m);
   const Eigen::Matrix3d T_ned_from_ecef = Ellipsoid::dcm_ned_from_ecef(c.position);
   LocalGround g;
   // The difference first: both are ~6.4e6 m, and their difference is exact to a nanometre.

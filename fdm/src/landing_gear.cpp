@@ -54,6 +54,14 @@ LandingGearLeg::LandingGearLeg(LandingGearParams p) : p_(std::move(p)) {
   if (!(p_.stick_speed_mps > 0.0) || !std::isfinite(p_.stick_speed_mps)) bad("the stick speed must be positive");
   const double strut_m = (p_.contact_body_m - p_.attachment_body_m).norm();
   strut_unit_body_ = (p_.contact_body_m - p_.attachment_body_m).normalized();
+  // The bristle's damping per unit normal force, s1, for the damping ratio on the share F_N / g
+  // of the mass; it depends on the surface alone (its mu_static), so it is worked out here.
+  for (int surface = 0; surface < kSurfaces; ++surface)
+    for (const bool wet : {false, true}) {
+      const Surface sf = static_cast<Surface>(surface);
+      const double s0 = p_.friction.value_or(surface_friction(sf, wet)).mu_static / p_.breakaway_m;
+      bristle_damping_[surface_slot(sf, wet)] = 2.0 * p_.bristle_damping_ratio * std::sqrt(s0 * kG0) / kG0;
+    }
   if (p_.stroke_m && !(*p_.stroke_m > 0.0 && *p_.stroke_m <= strut_m))
     bad("the stroke must be positive and no longer than the strut");
 }
@@ -168,7 +176,7 @@ GearContact LandingGearLeg::evaluate(const FlightConditions& c, std::span<const 
   // The bristle, per unit normal force: stiffness s0 = mu_s / breakaway, damping s1 for the
   // damping ratio on the share F_N / g of the mass.
   const double s0 = g.mu.mu_static / p_.breakaway_m;
-  const double s1 = 2.0 * p_.bristle_damping_ratio * std::sqrt(s0 * kG0) / kG0;
+  const double s1 = bristle_damping_[surface_slot(ground.surface, ground.wet)];
   double fr = -(s0 * g.anchor_offset_ned_m.dot(er) + s1 * vr);
   double fl = -(s0 * g.anchor_offset_ned_m.dot(el) + s1 * vl);
   if (!g.locked) fr = std::clamp(fr, -g.mu_rolling_limit, g.mu_rolling_limit);

@@ -23,6 +23,7 @@
 // has no grip along its rolling direction but the rolling friction (and a partial brake's
 // friction): there the anchor follows at the rolling/brake limit; a fully braked wheel (brake
 // input 1 or the parking brake) is locked and grips in all directions.
+#include <array>
 #include <optional>
 #include <span>
 
@@ -136,6 +137,9 @@ class LandingGearLeg final : public ForceModel {
   bool above_highest_ground(const FlightConditions& c) const;
   LandingGearParams p_;
   Eigen::Vector3d strut_unit_body_;  // e_s in body axes, down the strut (a constant of the leg)
+  static constexpr int kSurfaces = static_cast<int>(Surface::Water) + 1;
+  static std::size_t surface_slot(Surface s, bool wet) { return 2 * static_cast<std::size_t>(s) + (wet ? 1 : 0); }
+  std::array<double, 2 * kSurfaces> bristle_damping_{};  // s1 of each surface, dry and wet
 };
 
 }  // namespace fdm
