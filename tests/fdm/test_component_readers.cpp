@@ -391,7 +391,8 @@ std::string edit(std::string text, const std::string& from, const std::string& t
 }
 
 TEST(ComponentReaders, TheSnippetsOfTheErrorTestsAreValid) {
-  EXPECT_EQ(fdm::parse_vehicle(vehicle_with(kLeg), "leg.xml")->discrete_state_count(), fdm::LandingGearLeg::kDiscreteCount);
+  // A leg's discrete states: the friction anchor (3), set, slipping, the ground's plane (7).
+  EXPECT_EQ(fdm::parse_vehicle(vehicle_with(kLeg), "leg.xml")->discrete_state_count(), 12u);
   EXPECT_EQ(fdm::parse_vehicle(vehicle_with(kEngine), "engine.xml")->continuous_state_count(), 1u);
   fdm::parse_vehicle(fuselage_with_drag("<table x=\"alpha\" x_unit=\"deg\">\n-10 0.05\n0 0.03\n</table>\n"), "f.xml");
 }
