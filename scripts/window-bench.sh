@@ -18,17 +18,8 @@ seconds=${1:-20}
 shift || true
 cases=("$@")
 [ ${#cases[@]} -gt 0 ] || cases=(c172-chase c172-cockpit r44-chase r44-cockpit)
-exe="$build/app/flightsim"
-[ -x "$exe" ] || { echo "window-bench: $exe not built (cmake --build $build --target flightsim)" >&2; exit 1; }
-mkdir -p "$out"
-home=$(mktemp -d /tmp/window-bench-home.XXXXXX)
-trap 'rm -rf "$home"; [ -n "${xvfb:-}" ] && kill "$xvfb" 2>/dev/null || true' EXIT
-
-# Our own X server (not xvfb-run) so that its CPU time can be read from /proc.
-display=:$((100 + RANDOM % 400))
-Xvfb "$display" -screen 0 1280x720x24 -nolisten tcp >/dev/null 2>&1 &
-xvfb=$!
-sleep 1
+source scripts/window-session.sh
+window_session window-bench "$build" "$out"
 cpu_ticks() { awk '{print $14 + $15}' "/proc/$1/stat"; }
 hz=$(getconf CLK_TCK)
 

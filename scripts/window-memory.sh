@@ -16,15 +16,8 @@ cd "$(dirname "$0")/.."
 build=${BUILD_DIR:-build/release}
 out=${OUT:-/tmp/window-memory}
 minutes=${1:-60}
-exe="$build/app/flightsim"
-[ -x "$exe" ] || { echo "window-memory: $exe not built (cmake --build $build --target flightsim)" >&2; exit 1; }
-mkdir -p "$out"
-home=$(mktemp -d /tmp/window-memory-home.XXXXXX)
-trap 'rm -rf "$home"; [ -n "${xvfb:-}" ] && kill "$xvfb" 2>/dev/null || true' EXIT
-display=:$((100 + RANDOM % 400))
-Xvfb "$display" -screen 0 1280x720x24 -nolisten tcp >/dev/null 2>&1 &
-xvfb=$!
-sleep 1
+source scripts/window-session.sh
+window_session window-memory "$build" "$out"
 
 printf '%s, %s cores, load %s, %s, %s min\n' "$(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')" "$(nproc)" \
   "$(cut -d' ' -f1-3 /proc/loadavg)" "$(date -u '+%Y-%m-%d %H:%M UTC')" "$minutes"
