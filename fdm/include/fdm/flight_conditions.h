@@ -56,8 +56,10 @@ struct FlightConditions {
 FlightConditions flight_conditions(const RigidBodyState& s, const Environment& env, const Controls& controls = {});
 
 /// The geodetic position of a point `offset_ned_m` from the body origin (a wheel, a wing's
-/// aerodynamic centre), for terrain queries: a local sphere of the mean radius, which for offsets
-/// of metres places the point within micrometres.
+/// aerodynamic centre), for terrain queries: a local sphere of the mean radius. Against the
+/// ellipsoid's meridian and prime-vertical radii that places the point up to 3e-3 of its
+/// horizontal offset off (at 47 deg N: 0.2e-3 north, 2.9e-3 east), millimetres for the metres of a
+/// gear's span; the ground's height under it is off by the slope times that (0.2 mm on 2 %).
 Geodetic geodetic_at_offset(const FlightConditions& c, const Eigen::Vector3d& offset_ned_m);
 
 }  // namespace fdm
