@@ -28,8 +28,8 @@ Eigen::Vector3d LocalFrame::to_ecef(const osg::Vec3d& p) const {
   return origin_ecef_ + enu_from_ecef_.transpose() * Eigen::Vector3d(p.x(), p.y(), p.z());
 }
 
-Eigen::Matrix3d LocalFrame::enu_from_level_at(const osg::Vec3d& p) const {
-  return enu_from_ecef_ * enu_from_ecef_at(to_geodetic(p)).transpose();
+Eigen::Matrix3d LocalFrame::enu_from_level_at(const fdm::Geodetic& g) const {
+  return enu_from_ecef_ * enu_from_ecef_at(g).transpose();
 }
 
 osg::Vec3d LocalFrame::up_at(const osg::Vec3d& p) const {
@@ -40,8 +40,8 @@ osg::Vec3d LocalFrame::up_at(const osg::Vec3d& p) const {
 Pose LocalFrame::pose(const fdm::rt::Snapshot& s) const {
   const Eigen::Vector3d r(s.pos_ecef_m[0], s.pos_ecef_m[1], s.pos_ecef_m[2]);
   const Eigen::Quaterniond q(s.att_ecef_wxyz[0], s.att_ecef_wxyz[1], s.att_ecef_wxyz[2], s.att_ecef_wxyz[3]);
-  const osg::Vec3d position = from_ecef(r);
-  return {position, enu_from_ecef_ * q.normalized().toRotationMatrix(), enu_from_level_at(position)};
+  const fdm::Geodetic g = ellipsoid_.to_geodetic(r);
+  return {from_ecef(r), enu_from_ecef_ * q.normalized().toRotationMatrix(), enu_from_level_at(g), g};
 }
 
 osg::Matrixd LocalFrame::to_osg(const Eigen::Matrix3d& R, const osg::Vec3d& t) {

@@ -173,7 +173,7 @@ FrameCamera Scene::update(const fdm::rt::Snapshot& s, const FrameRequest& r) {
   fc.cull_mask = r.view == View::Cockpit ? ~0u : ~kMaskCockpitInterior;
   if (!r.show_aircraft) fc.cull_mask &= ~(kMaskCockpitInterior | kMaskExterior);
   sky_.follow(fc.setup.eye, pose.enu_from_level);
-  const fdm::Geodetic g = frame_.to_geodetic(pose.position);
+  const fdm::Geodetic& g = pose.geodetic;
   const double utc_h = r.local_time_h - terrain_->parameters().airfield.utc_offset_h;
   set_light(sun_direction_enu(g.latitude_rad, g.longitude_rad, r.day_of_year, utc_h), pose, fc.view, r.visibility_m);
   return fc;

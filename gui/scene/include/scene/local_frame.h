@@ -20,6 +20,7 @@ struct Pose {
   /// under it) in the scene's ENU. The airfield's up is not the vehicle's far from the field (48 deg
   /// apart over lat 0, lon 0): horizons, the chase camera and the sky take this one.
   Eigen::Matrix3d enu_from_level = Eigen::Matrix3d::Identity();
+  fdm::Geodetic geodetic;  // where the body origin is (the sun's position is worked out for it)
 };
 
 class LocalFrame {
@@ -32,7 +33,8 @@ class LocalFrame {
   fdm::Geodetic to_geodetic(const osg::Vec3d& p) const { return ellipsoid_.to_geodetic(to_ecef(p)); }
   /// The local level frame (east, north, up: the ellipsoid normal) at a point of the scene, as
   /// columns in the scene's ENU.
-  Eigen::Matrix3d enu_from_level_at(const osg::Vec3d& p) const;
+  Eigen::Matrix3d enu_from_level_at(const osg::Vec3d& p) const { return enu_from_level_at(to_geodetic(p)); }
+  Eigen::Matrix3d enu_from_level_at(const fdm::Geodetic& g) const;
   /// The local up (the ellipsoid normal) at a point of the scene.
   osg::Vec3d up_at(const osg::Vec3d& p) const;
 
