@@ -7,7 +7,6 @@
 
 #include <Eigen/Geometry>
 
-#include "fdm/geodesy.h"
 #include "fdm/ground_plane.h"
 
 namespace fdm {
@@ -88,117 +87,136 @@ bool LandingGearLeg::above_highest_ground(const FlightConditions& c) const {
   return c.position.height_m - re_down > c.terrain->highest_elevation_m() + 1.0;
 }
 
-GearContact LandingGearLeg::evaluate(const FlightConditions& c, std::span<const double> d) const {
-  GearContact g;
+// The leg works in body axes, where its strut, its wheel's direction and the rates live: the
+// ground's plane is turned into them once (ground_plane.h), and nothing else needs a frame. Only
+// the record (evaluate()) turns its directions to NED, and update() the anchor to ECEF.
+struct LandingGearLeg::BodyContact {
+  double x = 0.0, x_dot = 0.0;  // compression along the strut and its rate (2.207)
+  bool bottomed = false;
+  double fn = 0.0;              // F_N (2.208)
+  Eigen::Vector3d contact_m, n, er, el;  // contact point; normal, rolling and lateral directions
+  Eigen::Vector3d vt_mps;                // the contact point's velocity over the ground, in the plane
+  Eigen::Vector3d anchor_offset_m = Eigen::Vector3d::Zero();  // contact point minus anchor, in the plane
+  Eigen::Vector3d friction_N;
+  TyreFriction mu;
+  bool locked = false, slipping = false;
+  double brake = 0.0, mu_rolling_limit = 0.0;
+  ForcesMoments forces;  // about the body origin
+};
+
+bool LandingGearLeg::contact_in_body_axes(const FlightConditions& c, std::span<const double> d, BodyContact& k) const {
   // The terrain under the unloaded wheel, unless the wheel is above the highest ground: in
-  // flight the leg stops here, before the frames below.
-  if (above_highest_ground(c)) return g;
-  const Eigen::Matrix3d T_ned_from_body = c.T_body_from_ned.transpose();
-  const Eigen::Vector3d re = T_ned_from_body * p_.contact_body_m;  // NED from the body origin
+  // flight the leg stops here.
+  if (above_highest_ground(c)) return false;
+  const Eigen::Vector3d& re = p_.contact_body_m;
   // The plane kept at the step's start (ground_plane.h), or the terrain asked now.
-  const LocalGround ground = ground_under(c, re, d.subspan(kGroundPlane, kGroundPlaneSize));
-  if (ground.surface == Surface::Water) return g;  // flotation is not the wheels' business
-  const Eigen::Vector3d& n = ground.normal_ned;
+  const BodyGround ground = ground_under_body(c, re, d.subspan(kGroundPlane, kGroundPlaneSize));
+  if (ground.surface == Surface::Water) return false;  // flotation is not the wheels' business
+  const Eigen::Vector3d& n = ground.normal_body;
   // (2.206): the unloaded wheel is s_e above the plane (along its normal); above it, no contact
   // and none of the work below (the common case in flight).
   const double se = ground.height_along_normal_m(re);
-  if (!(se < 0.0) || !std::isfinite(se)) return g;
+  if (!(se < 0.0) || !std::isfinite(se)) return false;
 
   // (2.207): with the strut's unit vector e_s (down the strut), the wheel reaches the plane after
   // moving x = s_e / (n . e_s) up the strut: u = 1 - x / L. Beyond the stroke the strut bottoms
   // (the stop below); without one, and beyond the strut's top (u < 0), the spring goes on linearly.
-  const Eigen::Vector3d& es_body = strut_unit_body_;
-  const Eigen::Vector3d es = T_ned_from_body * es_body;
+  const Eigen::Vector3d& es = strut_unit_body_;
   const double n_es = n.dot(es);
-  if (!(n_es < -1e-6)) return g;  // strut parallel to the ground or pointing away from it
+  if (!(n_es < -1e-6)) return false;  // strut parallel to the ground or pointing away from it
 
+  // The body turns relative to the ground: the unloaded wheel moves at v + omega x r_e, and the
+  // strut's direction changes at omega x e_s (a plane fixed to the Earth).
   const Eigen::Vector3d omega = c.omega_air_body_rps;  // relative to the Earth
   const Eigen::Vector3d vel_body = c.T_body_from_ned * c.vel_ned_mps;
-  const Eigen::Vector3d ve = T_ned_from_body * (vel_body + omega.cross(p_.contact_body_m));
-  const Eigen::Vector3d es_dot = T_ned_from_body * omega.cross(es_body);
-  const double x = se / n_es;
-  const double x_dot = (n.dot(ve) * n_es - se * n.dot(es_dot)) / (n_es * n_es);
-
-  g.in_contact = true;
-  g.compression_m = x;
-  g.compression_rate_mps = x_dot;
-  g.normal_ned = n;
-  g.contact_body_m = p_.contact_body_m - x * es_body;
-  g.contact_ecef_m = c.pos_ecef_m + c.T_ecef_from_body * g.contact_body_m;
+  const Eigen::Vector3d ve = vel_body + omega.cross(re);
+  const Eigen::Vector3d es_dot = omega.cross(es);
+  k.x = se / n_es;
+  k.x_dot = (n.dot(ve) * n_es - se * n.dot(es_dot)) / (n_es * n_es);
+  k.n = n;
+  k.contact_m = re - k.x * es;
   // (2.208), pushing only; past the stroke, the bottoming stop (landing_gear.h).
-  const double damping = x_dot >= 0.0 ? p_.damping_N_s_per_m : p_.rebound_damping_N_s_per_m.value_or(p_.damping_N_s_per_m);
-  double spring_N = p_.spring_N_per_m * x;
-  g.bottomed = p_.stroke_m && x > *p_.stroke_m;
-  if (g.bottomed) spring_N += kBottomingStiffnessRatio * p_.spring_N_per_m * (x - *p_.stroke_m);
-  const double fn = std::max(0.0, spring_N + damping * x_dot);
-  g.normal_force_N = fn;
+  const double damping = k.x_dot >= 0.0 ? p_.damping_N_s_per_m : p_.rebound_damping_N_s_per_m.value_or(p_.damping_N_s_per_m);
+  double spring_N = p_.spring_N_per_m * k.x;
+  k.bottomed = p_.stroke_m && k.x > *p_.stroke_m;
+  if (k.bottomed) spring_N += kBottomingStiffnessRatio * p_.spring_N_per_m * (k.x - *p_.stroke_m);
+  k.fn = std::max(0.0, spring_N + damping * k.x_dot);
 
   // The wheel's rolling direction: body x turned by the steering about the strut, in the plane.
   const double steer = std::clamp(c.controls.yaw, -1.0, 1.0) * p_.max_steer_rad;
   // Straight ahead (most legs, and the nose wheel without pedal), body x itself: the rotation by
   // 0 is the identity, to the bit.
-  const Eigen::Vector3d fwd_body =
-      steer == 0.0 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d(Eigen::AngleAxisd(steer, es_body) * Eigen::Vector3d::UnitX());
-  const Eigen::Vector3d f = T_ned_from_body * fwd_body;
+  const Eigen::Vector3d f =
+      steer == 0.0 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d(Eigen::AngleAxisd(steer, es) * Eigen::Vector3d::UnitX());
   Eigen::Vector3d er = f - f.dot(n) * n;
   if (er.norm() < 1e-6) er = n.unitOrthogonal();  // nose straight down: any direction
   er.normalize();
-  const Eigen::Vector3d el = er.cross(n);  // to the right
-  g.rolling_ned = er;
-  g.lateral_ned = el;
+  k.er = er;
+  k.el = er.cross(n);  // to the right
 
-  const Eigen::Vector3d vc = T_ned_from_body * (vel_body + omega.cross(g.contact_body_m) - x_dot * es_body);
-  const Eigen::Vector3d vt = vc - vc.dot(n) * n;
-  g.velocity_ned_mps = vt;
+  const Eigen::Vector3d vc = vel_body + omega.cross(k.contact_m) - k.x_dot * es;
+  k.vt_mps = vc - vc.dot(n) * n;
 
-  g.mu = p_.friction.value_or(surface_friction(ground.surface, ground.wet));
+  k.mu = p_.friction ? *p_.friction : surface_friction(ground.surface, ground.wet);
   double brake = 0.0;
   if (p_.brake == BrakeGroup::Left) brake = c.controls.brake_left;
   if (p_.brake == BrakeGroup::Right) brake = c.controls.brake_right;
   brake = std::isfinite(brake) ? std::clamp(brake, 0.0, 1.0) : 0.0;
-  g.locked = p_.brake != BrakeGroup::None && (c.controls.parking_brake || brake >= 1.0);
-  g.brake = g.locked ? 1.0 : brake;
+  k.locked = p_.brake != BrakeGroup::None && (c.controls.parking_brake || brake >= 1.0);
+  k.brake = k.locked ? 1.0 : brake;
 
   const bool anchored = d[kAnchorSet] > 0.5;
-  const double vr = vt.dot(er), vl = vt.dot(el);
-  const double slip_speed = g.locked ? vt.norm() : std::abs(vl);
-  g.slipping = anchored ? d[kSlipping] > 0.5 : slip_speed > p_.stick_speed_mps;
+  const double vr = k.vt_mps.dot(er), vl = k.vt_mps.dot(k.el);
+  const double slip_speed = k.locked ? k.vt_mps.norm() : std::abs(vl);
+  k.slipping = anchored ? d[kSlipping] > 0.5 : slip_speed > p_.stick_speed_mps;
   if (anchored) {
-    // The NED frame's rotation from the position's trig (T_ned_from_body T_body_from_ecef to
-    // rounding), without the 3x3 product.
-    const Eigen::Matrix3d T_ned_from_ecef = Ellipsoid::dcm_ned_from_ecef(c.position);
-    const Eigen::Vector3d off = T_ned_from_ecef * (g.contact_ecef_m - Eigen::Vector3d(d[kAnchorX], d[kAnchorY], d[kAnchorZ]));
-    g.anchor_offset_ned_m = off - off.dot(n) * n;
+    // The anchor from the body origin, both ~6.4e6 m from the Earth's centre: the difference first.
+    const Eigen::Vector3d anchor_ecef(d[kAnchorX], d[kAnchorY], d[kAnchorZ]);
+    const Eigen::Vector3d off = k.contact_m - c.T_ecef_from_body.transpose() * (anchor_ecef - c.pos_ecef_m);
+    k.anchor_offset_m = off - off.dot(n) * n;
   }
-  const double mu_t = g.slipping ? g.mu.mu_kinetic : g.mu.mu_static;
-  g.mu_rolling_limit = g.locked ? mu_t : std::min(mu_t, g.mu.mu_rolling + g.brake * p_.max_brake_fraction * mu_t);
+  const double mu_t = k.slipping ? k.mu.mu_kinetic : k.mu.mu_static;
+  k.mu_rolling_limit = k.locked ? mu_t : std::min(mu_t, k.mu.mu_rolling + k.brake * p_.max_brake_fraction * mu_t);
 
   // The bristle, per unit normal force: stiffness s0 = mu_s / breakaway, damping s1 for the
   // damping ratio on the share F_N / g of the mass.
-  const double s0 = g.mu.mu_static / p_.breakaway_m;
+  const double s0 = k.mu.mu_static / p_.breakaway_m;
   const double s1 = bristle_damping_[surface_slot(ground.surface, ground.wet)];
-  double fr = -(s0 * g.anchor_offset_ned_m.dot(er) + s1 * vr);
-  double fl = -(s0 * g.anchor_offset_ned_m.dot(el) + s1 * vl);
-  if (!g.locked) fr = std::clamp(fr, -g.mu_rolling_limit, g.mu_rolling_limit);
+  double fr = -(s0 * k.anchor_offset_m.dot(er) + s1 * vr);
+  double fl = -(s0 * k.anchor_offset_m.dot(k.el) + s1 * vl);
+  if (!k.locked) fr = std::clamp(fr, -k.mu_rolling_limit, k.mu_rolling_limit);
   // Per unit normal force, of order mu: no overflow for hypot to guard against.
   const double mag = std::sqrt(fr * fr + fl * fl);
   if (mag > mu_t) {
     fr *= mu_t / mag;
     fl *= mu_t / mag;
   }
-  g.friction_ned_N = fn * (fr * er + fl * el);
+  k.friction_N = k.fn * (fr * er + fl * k.el);
 
-  const Eigen::Vector3d force_body = c.T_body_from_ned * (fn * n + g.friction_ned_N);
-  g.forces.force_body_N = force_body;
-  g.forces.moment_body_Nm = g.contact_body_m.cross(force_body);
-  return g;
+  k.forces.force_body_N = k.fn * n + k.friction_N;
+  k.forces.moment_body_Nm = k.contact_m.cross(k.forces.force_body_N);
+  return true;
+}
+
+GearContact LandingGearLeg::evaluate(const FlightConditions& c, std::span<const double> d) const {
+  BodyContact k;
+  if (!contact_in_body_axes(c, d, k)) return {};
+  const Eigen::Matrix3d T_ned_from_body = c.T_body_from_ned.transpose();
+  return {.in_contact = true, .compression_m = k.x, .compression_rate_mps = k.x_dot, .bottomed = k.bottomed,
+          .normal_force_N = k.fn, .contact_body_m = k.contact_m,
+          .contact_ecef_m = c.pos_ecef_m + c.T_ecef_from_body * k.contact_m,
+          .normal_ned = T_ned_from_body * k.n, .rolling_ned = T_ned_from_body * k.er,
+          .lateral_ned = T_ned_from_body * k.el, .velocity_ned_mps = T_ned_from_body * k.vt_mps,
+          .friction_ned_N = T_ned_from_body * k.friction_N, .locked = k.locked, .brake = k.brake, .mu = k.mu,
+          .mu_rolling_limit = k.mu_rolling_limit, .slipping = k.slipping,
+          .anchor_offset_ned_m = T_ned_from_body * k.anchor_offset_m, .forces = k.forces};
 }
 
 ForcesMoments LandingGearLeg::compute_with_state(const FlightConditions& c, std::span<const double>,
                                                  std::span<const double> discrete, std::span<double>) const {
-  // In flight, nothing: without building the contact record (most of a leg's cost in the air).
-  if (above_highest_ground(c)) return {};
-  return evaluate(c, discrete).forces;
+  // The forces alone, without the record's frames (in flight: nothing, before any frame).
+  BodyContact k;
+  return contact_in_body_axes(c, discrete, k) ? k.forces : ForcesMoments{};
 }
 
 void LandingGearLeg::update(const FlightConditions& c, std::span<const double>, std::span<double> d, double) const {
@@ -207,29 +225,27 @@ void LandingGearLeg::update(const FlightConditions& c, std::span<const double>, 
   if (above_highest_ground(c)) return release();
   // The plane under the wheel for the next step's four evaluations, taken here at its start.
   keep_ground_plane(c, c.T_body_from_ned.transpose() * p_.contact_body_m, d.subspan(kGroundPlane, kGroundPlaneSize));
-  const GearContact g = evaluate(c, d);
-  if (!g.in_contact || !(g.normal_force_N > 0.0)) return release();
-  const double s0 = g.mu.mu_static / p_.breakaway_m;
-  double dr = g.anchor_offset_ned_m.dot(g.rolling_ned);
-  double dl = g.anchor_offset_ned_m.dot(g.lateral_ned);
-  bool slipping = g.slipping;
+  BodyContact k;
+  if (!contact_in_body_axes(c, d, k) || !(k.fn > 0.0)) return release();
+  const double s0 = k.mu.mu_static / p_.breakaway_m;
+  double dr = k.anchor_offset_m.dot(k.er);
+  double dl = k.anchor_offset_m.dot(k.el);
+  bool slipping = k.slipping;
   // A wheel that rolls lets its anchor follow along the rolling direction beyond the rolling and
   // brake friction; a tyre whose spring exceeds the static limit breaks away and slips at the
   // kinetic one, with the anchor trailing at that limit.
-  if (!g.locked) dr = std::clamp(dr, -g.mu_rolling_limit / s0, g.mu_rolling_limit / s0);
+  if (!k.locked) dr = std::clamp(dr, -k.mu_rolling_limit / s0, k.mu_rolling_limit / s0);
   const double mag = std::hypot(dr, dl);
-  if (!slipping && mag > g.mu.mu_static / s0) slipping = true;
-  const double limit = (slipping ? g.mu.mu_kinetic : g.mu.mu_static) / s0;
+  if (!slipping && mag > k.mu.mu_static / s0) slipping = true;
+  const double limit = (slipping ? k.mu.mu_kinetic : k.mu.mu_static) / s0;
   if (mag > limit) {
     dr *= limit / mag;
     dl *= limit / mag;
   }
-  const Eigen::Vector3d vt = g.velocity_ned_mps;
-  const double slip_speed = g.locked ? vt.norm() : std::abs(vt.dot(g.lateral_ned));
+  const double slip_speed = k.locked ? k.vt_mps.norm() : std::abs(k.vt_mps.dot(k.el));
   if (slipping && slip_speed < p_.stick_speed_mps) slipping = false;
 
-  const Eigen::Matrix3d T_ecef_from_ned = Ellipsoid::dcm_ned_from_ecef(c.position).transpose();
-  const Eigen::Vector3d anchor = g.contact_ecef_m - T_ecef_from_ned * (dr * g.rolling_ned + dl * g.lateral_ned);
+  const Eigen::Vector3d anchor = c.pos_ecef_m + c.T_ecef_from_body * (k.contact_m - (dr * k.er + dl * k.el));
   d[kAnchorX] = anchor.x();
   d[kAnchorY] = anchor.y();
   d[kAnchorZ] = anchor.z();

@@ -447,6 +447,46 @@ TEST(LandingGear, FiniteEverywhereOnAGrid) {
   EXPECT_GT(contacts_seen, 100);
 }
 
+// The force path (compute_with_state) and the record (evaluate) are one computation in body axes
+// (landing_gear.cpp): the same forces to the bit, anchored or not, sticking or slipping, steered,
+// braked, tilted, turning, on a 2 % slope. And the record's NED directions are the body axes'
+// turned back: its force is T_body_from_ned (F_N n + F_f) to rounding (the rotations' few ulp,
+// under 1e-12 of the force).
+TEST(LandingGear, TheForcePathGivesTheRecordsForces) {
+  OneLeg l(test_leg());
+  l.env = environment(std::make_shared<SlopedPlaneTerrain>(0.02, 0.0));
+  int contacts_seen = 0;
+  for (double h : {-0.05, -0.2, 0.3}) {
+    for (const Vector3d& v : {Vector3d(0, 0, 0), Vector3d(3, 1, 0.2), Vector3d(-1, 2, -0.1)}) {
+      for (int k = 0; k < 3; ++k) {
+        fdm::Controls ctl;
+        ctl.yaw = k - 1.0;
+        ctl.brake_left = 0.5 * k;
+        ctl.parking_brake = k == 2;
+        fdm::EulerAngles att;
+        att.roll_rad = (k - 1) * 10 * kDeg;
+        att.pitch_rad = -5 * kDeg;
+        att.heading_rad = 30 * kDeg * k;
+        const fdm::FlightConditions c = l.at(h, v, ctl, att, Vector3d(0.1, -0.2, 0.3) * k);
+        std::vector<double> d = no_anchor();
+        for (int i = 0; i < 3; ++i) {  // no anchor, then anchored (and the plane kept) by update()
+          const fdm::GearContact g = l.leg.evaluate(c, d);
+          const fdm::ForcesMoments f = l.leg.compute_with_state(c, {}, d, {});
+          EXPECT_EQ(f.force_body_N, g.forces.force_body_N);
+          EXPECT_EQ(f.moment_body_Nm, g.forces.moment_body_Nm);
+          if (g.in_contact) {
+            ++contacts_seen;
+            const Vector3d from_ned = c.T_body_from_ned * (g.normal_force_N * g.normal_ned + g.friction_ned_N);
+            EXPECT_LE((from_ned - g.forces.force_body_N).norm(), 1e-12 * g.forces.force_body_N.norm() + 1e-12);
+          }
+          l.leg.update(c, {}, d, kStep);
+        }
+      }
+    }
+  }
+  EXPECT_GE(contacts_seen, 2 * 3 * 3 * 3);  // every case of the two heights in the ground
+}
+
 TEST(LandingGear, SurfaceTableAndParameterChecks) {
   for (auto s : {fdm::Surface::Concrete, fdm::Surface::Tarmac, fdm::Surface::Dirt, fdm::Surface::Grass,
                  fdm::Surface::Snow, fdm::Surface::Ice}) {

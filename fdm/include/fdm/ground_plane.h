@@ -41,6 +41,16 @@ struct LocalGround {
   double height_along_normal_m(const Eigen::Vector3d& r_ned_m) const { return normal_ned.dot(r_ned_m - point_ned_m); }
 };
 
+/// The same ground in body axes: its point from the body origin and its normal both in body axes,
+/// for the landing gear, whose strut, wheel and velocities live there (landing_gear.h).
+struct BodyGround {
+  Eigen::Vector3d point_body_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal_body = Eigen::Vector3d(0, 0, -1);  // unit, up out of the ground
+  Surface surface = Surface::Concrete;
+  bool wet = false;
+  double height_along_normal_m(const Eigen::Vector3d& r_body_m) const { return normal_body.dot(r_body_m - point_body_m); }
+};
+
 /// Doubles a kept plane takes among a component's discrete states: point (3), normal (3), surface.
 inline constexpr std::size_t kGroundPlaneSize = 7;
 /// A kept plane serves points within this distance (along the ground) of where it was taken:
@@ -57,5 +67,8 @@ inline bool ground_plane_kept(std::span<const double> kept) {
 }
 /// The ground under the point: the kept plane when one is kept within reach, else asked now.
 LocalGround ground_under(const FlightConditions& c, const Eigen::Vector3d& offset_ned_m, std::span<const double> kept);
+/// The same for a point `offset_body_m` in body axes, the plane given in body axes: the kept one
+/// turned by the attitude's rotation alone (T_ecef_from_body's transpose), without the NED frame's.
+BodyGround ground_under_body(const FlightConditions& c, const Eigen::Vector3d& offset_body_m, std::span<const double> kept);
 
 }  // namespace fdm

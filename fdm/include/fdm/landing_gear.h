@@ -127,7 +127,8 @@ class LandingGearLeg final : public ForceModel {
   void update(const FlightConditions& c, std::span<const double> continuous, std::span<double> discrete,
               double dt_s) const override;
 
-  /// The contact and its forces given the discrete states. Pure.
+  /// The contact and its forces given the discrete states, its directions in the body origin's NED
+  /// frame: the record, for instruments and tests (the force path does not build it). Pure.
   GearContact evaluate(const FlightConditions& c, std::span<const double> discrete) const;
   void read(const FlightConditions& c, std::span<const double> continuous, std::span<const double> discrete,
             ComponentReadings& readings) const override;
@@ -135,6 +136,10 @@ class LandingGearLeg final : public ForceModel {
  private:
   /// No terrain, or the unloaded wheel more than 1 m above the terrain's highest point: no contact.
   bool above_highest_ground(const FlightConditions& c) const;
+  /// The contact and its forces in body axes (landing_gear.cpp): the one core of the force path
+  /// (compute_with_state), of update() and of the record (evaluate()). False: no contact.
+  struct BodyContact;
+  bool contact_in_body_axes(const FlightConditions& c, std::span<const double> discrete, BodyContact& k) const;
   LandingGearParams p_;
   Eigen::Vector3d strut_unit_body_;  // e_s in body axes, down the strut (a constant of the leg)
   static constexpr int kSurfaces = static_cast<int>(Surface::Water) + 1;
