@@ -69,8 +69,11 @@ constexpr double kLakeRadius_m = 1100.0;
 
 }  // namespace
 
-bool PavedArea::contains(const Eigen::Vector2d& en_m) const {
-  const Eigen::Vector2d along(std::sin(heading_rad), std::cos(heading_rad));
+bool PavedArea::contains(const Eigen::Vector2d& en_m) const { return contains(en_m, length_direction()); }
+
+Eigen::Vector2d PavedArea::length_direction() const { return {std::sin(heading_rad), std::cos(heading_rad)}; }
+
+bool PavedArea::contains(const Eigen::Vector2d& en_m, const Eigen::Vector2d& along) const {
   const Eigen::Vector2d d = en_m - centre_en_m;
   const double a = d.dot(along), c = d.x() * along.y() - d.y() * along.x();
   return std::abs(a) <= 0.5 * length_m && std::abs(c) <= 0.5 * width_m;
@@ -115,11 +118,18 @@ HeightfieldTerrain::HeightfieldTerrain(const HeightfieldParameters& p)
   water_level_m_ = p.elevation ? -std::numeric_limits<double>::infinity() : p.airfield.reference.height_m - 4.0;
   generate();
   highest_m_ = *std::max_element(h_.begin(), h_.end());
+  // The paved areas in the order surface_at() looks at them, each with its direction's trig.
+  paved_.push_back({p_.airfield.runway, p_.airfield.runway.length_direction()});
+  for (const PavedArea& t : p_.airfield.taxiways) paved_.push_back({t, t.length_direction()});
 }
 
 Eigen::Vector2d HeightfieldTerrain::local_from_geodetic(double latitude_rad, double longitude_rad) const {
   const Geodetic& r = p_.airfield.reference;
-  const double dlon = std::remainder(longitude_rad - r.longitude_rad, 2.0 * std::numbers::pi);
+  // Within half a turn the remainder is the difference itself, exactly (the nearest multiple of
+  // a full turn is 0): the library's remainder only beyond.
+  const double dlon_raw = longitude_rad - r.longitude_rad;
+  const double dlon =
+      std::abs(dlon_raw) < std::numbers::pi ? dlon_raw : std::remainder(dlon_raw, 2.0 * std::numbers::pi);
   return {dlon * m_per_rad_lon_, (latitude_rad - r.latitude_rad) * m_per_rad_lat_};
 }
 
@@ -146,37 +156,38 @@ HeightfieldTerrain::Cell HeightfieldTerrain::cell_of(const Eigen::Vector2d& en_m
 }
 
 // Cell nodes A (i, j), B (i+1, j), C (i+1, j+1), D (i, j+1); triangles ABC (u >= v) and ACD.
-double HeightfieldTerrain::height_at(const Eigen::Vector2d& en_m) const {
-  const Cell c = cell_of(en_m);
+double HeightfieldTerrain::height_at(const Eigen::Vector2d& en_m) const { return height_in(cell_of(en_m)); }
+Eigen::Vector2d HeightfieldTerrain::gradient_at(const Eigen::Vector2d& en_m) const { return gradient_in(cell_of(en_m)); }
+Surface HeightfieldTerrain::surface_at(const Eigen::Vector2d& en_m) const { return surface_in(en_m, cell_of(en_m)); }
+
+double HeightfieldTerrain::height_in(const Cell& c) const {
   const double hA = h_[index(c.i, c.j)], hB = h_[index(c.i + 1, c.j)];
   const double hC = h_[index(c.i + 1, c.j + 1)], hD = h_[index(c.i, c.j + 1)];
   if (c.u >= c.v) return hA + c.u * (hB - hA) + c.v * (hC - hB);
   return hA + c.v * (hD - hA) + c.u * (hC - hD);
 }
 
-Eigen::Vector2d HeightfieldTerrain::gradient_at(const Eigen::Vector2d& en_m) const {
-  const Cell c = cell_of(en_m);
+Eigen::Vector2d HeightfieldTerrain::gradient_in(const Cell& c) const {
   const double hA = h_[index(c.i, c.j)], hB = h_[index(c.i + 1, c.j)];
   const double hC = h_[index(c.i + 1, c.j + 1)], hD = h_[index(c.i, c.j + 1)];
   if (c.u >= c.v) return Eigen::Vector2d(hB - hA, hC - hB) / p_.cell_m;
   return Eigen::Vector2d(hC - hD, hD - hA) / p_.cell_m;
 }
 
-Surface HeightfieldTerrain::surface_at(const Eigen::Vector2d& en_m) const {
-  if (p_.airfield.runway.contains(en_m)) return p_.airfield.runway.surface;
-  for (const PavedArea& t : p_.airfield.taxiways)
-    if (t.contains(en_m)) return t.surface;
-  const Cell c = cell_of(en_m);
+Surface HeightfieldTerrain::surface_in(const Eigen::Vector2d& en_m, const Cell& c) const {
+  for (const Paved& a : paved_)
+    if (a.area.contains(en_m, a.along)) return a.area.surface;
   return cell_surface_[static_cast<std::size_t>(c.j) * (n_ - 1) + c.i];
 }
 
 TerrainSample HeightfieldTerrain::at(const Geodetic& where) const {
   const Eigen::Vector2d en = local_from_geodetic(where.latitude_rad, where.longitude_rad);
-  const Eigen::Vector2d g = gradient_at(en);
+  const Cell c = cell_of(en);  // once for the height, the gradient and the surface
+  const Eigen::Vector2d g = gradient_in(c);
   TerrainSample s;
-  s.elevation_m = height_at(en);
+  s.elevation_m = height_in(c);
   s.normal_ned = Eigen::Vector3d(-g.y(), -g.x(), -1.0).normalized();
-  s.surface = surface_at(en);
+  s.surface = surface_in(en, c);
   return s;
 }
 

@@ -31,6 +31,10 @@ struct PavedArea {
   double width_m = 0.0;
   Surface surface = Surface::Concrete;
   bool contains(const Eigen::Vector2d& en_m) const;
+  /// The same given length_direction() (the unit vector along the length, east and north), which
+  /// a caller asking often works out once.
+  bool contains(const Eigen::Vector2d& en_m, const Eigen::Vector2d& along) const;
+  Eigen::Vector2d length_direction() const;
   bool operator==(const PavedArea&) const = default;
 };
 
@@ -101,6 +105,9 @@ class HeightfieldTerrain final : public Terrain {
     double u, v;     // position within the cell, 0..1
   };
   Cell cell_of(const Eigen::Vector2d& en_m) const;
+  double height_in(const Cell& c) const;
+  Eigen::Vector2d gradient_in(const Cell& c) const;
+  Surface surface_in(const Eigen::Vector2d& en_m, const Cell& c) const;
   void generate();
   double natural_height(const Eigen::Vector2d& en_m) const;
   double airfield_blend(const Eigen::Vector2d& en_m) const;  // 1 on the levelled area, 0 away
@@ -111,6 +118,11 @@ class HeightfieldTerrain final : public Terrain {
   std::vector<double> h_;
   std::vector<LandCover> cover_;
   std::vector<Surface> cell_surface_;  // natural surface of each cell (paved areas on top)
+  struct Paved {
+    PavedArea area;
+    Eigen::Vector2d along;  // its length_direction()
+  };
+  std::vector<Paved> paved_;  // the runway, then the taxiways: the order surface_at() looks in
 };
 
 }  // namespace fdm
