@@ -53,13 +53,16 @@ LandingGearLeg::LandingGearLeg(LandingGearParams p) : p_(std::move(p)) {
   if (!(p_.stick_speed_mps > 0.0) || !std::isfinite(p_.stick_speed_mps)) bad("the stick speed must be positive");
   const double strut_m = (p_.contact_body_m - p_.attachment_body_m).norm();
   strut_unit_body_ = (p_.contact_body_m - p_.attachment_body_m).normalized();
-  // The bristle's damping per unit normal force, s1, for the damping ratio on the share F_N / g
-  // of the mass; it depends on the surface alone (its mu_static), so it is worked out here.
+  // The tyre's grip on each surface, worked out here: its coefficients (the leg's own, or the
+  // surface's), the bristle's stiffness per unit normal force s0 = mu_s / breakaway, and its
+  // damping s1 for the damping ratio on the share F_N / g of the mass.
   for (int surface = 0; surface < kSurfaces; ++surface)
     for (const bool wet : {false, true}) {
       const Surface sf = static_cast<Surface>(surface);
-      const double s0 = p_.friction.value_or(surface_friction(sf, wet)).mu_static / p_.breakaway_m;
-      bristle_damping_[surface_slot(sf, wet)] = 2.0 * p_.bristle_damping_ratio * std::sqrt(s0 * kG0) / kG0;
+      Grip& g = grip_[surface_slot(sf, wet)];
+      g.mu = p_.friction ? *p_.friction : surface_friction(sf, wet);
+      g.s0_per_m = g.mu.mu_static / p_.breakaway_m;
+      g.s1_s_per_m = 2.0 * p_.bristle_damping_ratio * std::sqrt(g.s0_per_m * kG0) / kG0;
     }
   if (p_.stroke_m && !(*p_.stroke_m > 0.0 && *p_.stroke_m <= strut_m))
     bad("the stroke must be positive and no longer than the strut");
@@ -95,8 +98,10 @@ struct LandingGearLeg::BodyContact {
   bool bottomed = false;
   double fn = 0.0;              // F_N (2.208)
   Eigen::Vector3d contact_m, n, er, el;  // contact point; normal, rolling and lateral directions
-  Eigen::Vector3d vt_mps;                // the contact point's velocity over the ground, in the plane
-  Eigen::Vector3d anchor_offset_m = Eigen::Vector3d::Zero();  // contact point minus anchor, in the plane
+  // In the plane, along er and el: the contact point's velocity over the ground, and the contact
+  // point's offset from its anchor (none without one).
+  double vr_mps = 0.0, vl_mps = 0.0, anchor_r_m = 0.0, anchor_l_m = 0.0;
+  double slip_speed_mps = 0.0;  // what sticks or slips: all of it when locked, else its lateral part
   Eigen::Vector3d friction_N;
   TyreFriction mu;
   bool locked = false, slipping = false;
@@ -149,15 +154,23 @@ bool LandingGearLeg::contact_in_body_axes(const FlightConditions& c, std::span<c
   const Eigen::Vector3d f =
       steer == 0.0 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d(Eigen::AngleAxisd(steer, es) * Eigen::Vector3d::UnitX());
   Eigen::Vector3d er = f - f.dot(n) * n;
-  if (er.norm() < 1e-6) er = n.unitOrthogonal();  // nose straight down: any direction
-  er.normalize();
+  const double er_norm = er.norm();
+  if (er_norm < 1e-6) {
+    er = n.unitOrthogonal();  // nose straight down: any direction
+  } else {
+    er /= er_norm;  // normalize(), without its second square root
+  }
   k.er = er;
   k.el = er.cross(n);  // to the right
 
-  const Eigen::Vector3d vc = vel_body + omega.cross(k.contact_m) - k.x_dot * es;
-  k.vt_mps = vc - vc.dot(n) * n;
+  // The contact point r_e - x e_s moves at v + omega x r_e - x (omega x e_s) - x_dot e_s.
+  const Eigen::Vector3d vc = ve - k.x * es_dot - k.x_dot * es;
+  // Its components along er and el, both in the plane (perpendicular to n): those of vc itself.
+  k.vr_mps = vc.dot(er);
+  k.vl_mps = vc.dot(k.el);
 
-  k.mu = p_.friction ? *p_.friction : surface_friction(ground.surface, ground.wet);
+  const Grip& grip = grip_[surface_slot(ground.surface, ground.wet)];
+  k.mu = grip.mu;
   double brake = 0.0;
   if (p_.brake == BrakeGroup::Left) brake = c.controls.brake_left;
   if (p_.brake == BrakeGroup::Right) brake = c.controls.brake_right;
@@ -166,24 +179,23 @@ bool LandingGearLeg::contact_in_body_axes(const FlightConditions& c, std::span<c
   k.brake = k.locked ? 1.0 : brake;
 
   const bool anchored = d[kAnchorSet] > 0.5;
-  const double vr = k.vt_mps.dot(er), vl = k.vt_mps.dot(k.el);
-  const double slip_speed = k.locked ? k.vt_mps.norm() : std::abs(vl);
-  k.slipping = anchored ? d[kSlipping] > 0.5 : slip_speed > p_.stick_speed_mps;
+  const double vr = k.vr_mps, vl = k.vl_mps;
+  k.slip_speed_mps = k.locked ? std::sqrt(vr * vr + vl * vl) : std::abs(vl);
+  k.slipping = anchored ? d[kSlipping] > 0.5 : k.slip_speed_mps > p_.stick_speed_mps;
   if (anchored) {
     // The anchor from the body origin, both ~6.4e6 m from the Earth's centre: the difference first.
     const Eigen::Vector3d anchor_ecef(d[kAnchorX], d[kAnchorY], d[kAnchorZ]);
     const Eigen::Vector3d off = k.contact_m - c.T_ecef_from_body.transpose() * (anchor_ecef - c.pos_ecef_m);
-    k.anchor_offset_m = off - off.dot(n) * n;
+    k.anchor_r_m = off.dot(er);  // its part in the plane: along er and el
+    k.anchor_l_m = off.dot(k.el);
   }
   const double mu_t = k.slipping ? k.mu.mu_kinetic : k.mu.mu_static;
   k.mu_rolling_limit = k.locked ? mu_t : std::min(mu_t, k.mu.mu_rolling + k.brake * p_.max_brake_fraction * mu_t);
 
-  // The bristle, per unit normal force: stiffness s0 = mu_s / breakaway, damping s1 for the
-  // damping ratio on the share F_N / g of the mass.
-  const double s0 = k.mu.mu_static / p_.breakaway_m;
-  const double s1 = bristle_damping_[surface_slot(ground.surface, ground.wet)];
-  double fr = -(s0 * k.anchor_offset_m.dot(er) + s1 * vr);
-  double fl = -(s0 * k.anchor_offset_m.dot(k.el) + s1 * vl);
+  // The bristle, per unit normal force (the constructor's s0 and s1).
+  const double s0 = grip.s0_per_m, s1 = grip.s1_s_per_m;
+  double fr = -(s0 * k.anchor_r_m + s1 * vr);
+  double fl = -(s0 * k.anchor_l_m + s1 * vl);
   if (!k.locked) fr = std::clamp(fr, -k.mu_rolling_limit, k.mu_rolling_limit);
   // Per unit normal force, of order mu: no overflow for hypot to guard against.
   const double mag = std::sqrt(fr * fr + fl * fl);
@@ -206,10 +218,10 @@ GearContact LandingGearLeg::evaluate(const FlightConditions& c, std::span<const 
           .normal_force_N = k.fn, .contact_body_m = k.contact_m,
           .contact_ecef_m = c.pos_ecef_m + c.T_ecef_from_body * k.contact_m,
           .normal_ned = T_ned_from_body * k.n, .rolling_ned = T_ned_from_body * k.er,
-          .lateral_ned = T_ned_from_body * k.el, .velocity_ned_mps = T_ned_from_body * k.vt_mps,
+          .lateral_ned = T_ned_from_body * k.el, .velocity_ned_mps = T_ned_from_body * (k.vr_mps * k.er + k.vl_mps * k.el),
           .friction_ned_N = T_ned_from_body * k.friction_N, .locked = k.locked, .brake = k.brake, .mu = k.mu,
           .mu_rolling_limit = k.mu_rolling_limit, .slipping = k.slipping,
-          .anchor_offset_ned_m = T_ned_from_body * k.anchor_offset_m, .forces = k.forces};
+          .anchor_offset_ned_m = T_ned_from_body * (k.anchor_r_m * k.er + k.anchor_l_m * k.el), .forces = k.forces};
 }
 
 ForcesMoments LandingGearLeg::compute_with_state(const FlightConditions& c, std::span<const double>,
@@ -228,22 +240,20 @@ void LandingGearLeg::update(const FlightConditions& c, std::span<const double>, 
   BodyContact k;
   if (!contact_in_body_axes(c, d, k) || !(k.fn > 0.0)) return release();
   const double s0 = k.mu.mu_static / p_.breakaway_m;
-  double dr = k.anchor_offset_m.dot(k.er);
-  double dl = k.anchor_offset_m.dot(k.el);
+  double dr = k.anchor_r_m, dl = k.anchor_l_m;
   bool slipping = k.slipping;
   // A wheel that rolls lets its anchor follow along the rolling direction beyond the rolling and
   // brake friction; a tyre whose spring exceeds the static limit breaks away and slips at the
   // kinetic one, with the anchor trailing at that limit.
   if (!k.locked) dr = std::clamp(dr, -k.mu_rolling_limit / s0, k.mu_rolling_limit / s0);
-  const double mag = std::hypot(dr, dl);
+  const double mag = std::sqrt(dr * dr + dl * dl);  // metres at most: no overflow for hypot to guard against
   if (!slipping && mag > k.mu.mu_static / s0) slipping = true;
   const double limit = (slipping ? k.mu.mu_kinetic : k.mu.mu_static) / s0;
   if (mag > limit) {
     dr *= limit / mag;
     dl *= limit / mag;
   }
-  const double slip_speed = k.locked ? k.vt_mps.norm() : std::abs(k.vt_mps.dot(k.el));
-  if (slipping && slip_speed < p_.stick_speed_mps) slipping = false;
+  if (slipping && k.slip_speed_mps < p_.stick_speed_mps) slipping = false;
 
   const Eigen::Vector3d anchor = c.pos_ecef_m + c.T_ecef_from_body * (k.contact_m - (dr * k.er + dl * k.el));
   d[kAnchorX] = anchor.x();

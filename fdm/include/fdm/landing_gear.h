@@ -144,7 +144,14 @@ class LandingGearLeg final : public ForceModel {
   Eigen::Vector3d strut_unit_body_;  // e_s in body axes, down the strut (a constant of the leg)
   static constexpr int kSurfaces = static_cast<int>(Surface::Water) + 1;
   static std::size_t surface_slot(Surface s, bool wet) { return 2 * static_cast<std::size_t>(s) + (wet ? 1 : 0); }
-  std::array<double, 2 * kSurfaces> bristle_damping_{};  // s1 of each surface, dry and wet
+  /// What the tyre has on a surface: its coefficients and the bristle's stiffness s0 and damping
+  /// s1 per unit normal force (landing_gear.cpp); they depend on the surface alone.
+  struct Grip {
+    TyreFriction mu;
+    double s0_per_m = 0.0;
+    double s1_s_per_m = 0.0;
+  };
+  std::array<Grip, 2 * kSurfaces> grip_{};  // each surface, dry and wet
 };
 
 }  // namespace fdm
