@@ -110,9 +110,8 @@ struct LandingGearLeg::BodyContact {
 };
 
 bool LandingGearLeg::contact_in_body_axes(const FlightConditions& c, std::span<const double> d, BodyContact& k) const {
-  // The terrain under the unloaded wheel, unless the wheel is above the highest ground: in
-  // flight the leg stops here.
-  if (above_highest_ground(c)) return false;
+  // The terrain under the unloaded wheel (the callers have seen that it is not above the highest
+  // ground: in flight they stop there, before this).
   const Eigen::Vector3d& re = p_.contact_body_m;
   // The plane kept at the step's start (ground_plane.h), or the terrain asked now.
   const BodyGround ground = ground_under_body(c, re, d.subspan(kGroundPlane, kGroundPlaneSize));
@@ -212,7 +211,7 @@ bool LandingGearLeg::contact_in_body_axes(const FlightConditions& c, std::span<c
 
 GearContact LandingGearLeg::evaluate(const FlightConditions& c, std::span<const double> d) const {
   BodyContact k;
-  if (!contact_in_body_axes(c, d, k)) return {};
+  if (above_highest_ground(c) || !contact_in_body_axes(c, d, k)) return {};
   const Eigen::Matrix3d T_ned_from_body = c.T_body_from_ned.transpose();
   return {.in_contact = true, .compression_m = k.x, .compression_rate_mps = k.x_dot, .bottomed = k.bottomed,
           .normal_force_N = k.fn, .contact_body_m = k.contact_m,
@@ -226,7 +225,8 @@ GearContact LandingGearLeg::evaluate(const FlightConditions& c, std::span<const 
 
 ForcesMoments LandingGearLeg::compute_with_state(const FlightConditions& c, std::span<const double>,
                                                  std::span<const double> discrete, std::span<double>) const {
-  // The forces alone, without the record's frames (in flight: nothing, before any frame).
+  // In flight, nothing, before any work; else the forces alone, without the record's frames.
+  if (above_highest_ground(c)) return {};
   BodyContact k;
   return contact_in_body_axes(c, discrete, k) ? k.forces : ForcesMoments{};
 }

@@ -12,7 +12,9 @@
 // curvature moves a wheel by less than a micrometre ((3 m)^2 / 2R), so the ellipsoid is taken as
 // flat under the aircraft. The terrain itself is sampled under each wheel (a heightfield may
 // differ between wheels), at the wheel's horizontal offset converted to latitude and longitude
-// with a mean Earth radius (only to choose where to sample).
+// with a mean Earth radius (only to choose where to sample). The leg then works in body axes,
+// where its strut, its wheel and the body's rates live: each evaluation turns the kept plane and
+// the anchor into them, and nothing else changes frame (docs/performance.md, "The leg in body axes").
 //
 // Friction: the tyre's contact patch is tied to an anchor point on the ground by a stiff
 // spring-damper ("bristle"), scaled by the normal force, whose force is limited by the friction
@@ -137,7 +139,8 @@ class LandingGearLeg final : public ForceModel {
   /// No terrain, or the unloaded wheel more than 1 m above the terrain's highest point: no contact.
   bool above_highest_ground(const FlightConditions& c) const;
   /// The contact and its forces in body axes (landing_gear.cpp): the one core of the force path
-  /// (compute_with_state), of update() and of the record (evaluate()). False: no contact.
+  /// (compute_with_state), of update() and of the record (evaluate()), for a wheel not above the
+  /// highest ground (its callers look first). False: no contact.
   struct BodyContact;
   bool contact_in_body_axes(const FlightConditions& c, std::span<const double> discrete, BodyContact& k) const;
   LandingGearParams p_;
