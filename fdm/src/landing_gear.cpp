@@ -106,7 +106,9 @@ struct LandingGearLeg::BodyContact {
   TyreFriction mu;
   bool locked = false, slipping = false;
   double brake = 0.0, mu_rolling_limit = 0.0;
-  ForcesMoments forces;  // about the body origin
+  double mu_t = 0.0;                      // the friction coefficient in use: static or kinetic
+  double s0_per_m = 0.0, s1_s_per_m = 0.0;  // the bristle's, per unit normal force
+  ForcesMoments forces;  // about the body origin (add_forces())
 };
 
 bool LandingGearLeg::contact_in_body_axes(const FlightConditions& c, std::span<const double> d, BodyContact& k) const {
@@ -189,29 +191,34 @@ bool LandingGearLeg::contact_in_body_axes(const FlightConditions& c, std::span<c
     k.anchor_l_m = off.dot(k.el);
   }
   const double mu_t = k.slipping ? k.mu.mu_kinetic : k.mu.mu_static;
+  k.mu_t = mu_t;
   k.mu_rolling_limit = k.locked ? mu_t : std::min(mu_t, k.mu.mu_rolling + k.brake * p_.max_brake_fraction * mu_t);
+  k.s0_per_m = grip.s0_per_m;  // the constructor's
+  k.s1_s_per_m = grip.s1_s_per_m;
+  return true;
+}
 
-  // The bristle, per unit normal force (the constructor's s0 and s1).
-  const double s0 = grip.s0_per_m, s1 = grip.s1_s_per_m;
-  double fr = -(s0 * k.anchor_r_m + s1 * vr);
-  double fl = -(s0 * k.anchor_l_m + s1 * vl);
+void LandingGearLeg::add_forces(BodyContact& k) const {
+  // The bristle, per unit normal force: pulled back to its anchor, damped by the slip velocity.
+  double fr = -(k.s0_per_m * k.anchor_r_m + k.s1_s_per_m * k.vr_mps);
+  double fl = -(k.s0_per_m * k.anchor_l_m + k.s1_s_per_m * k.vl_mps);
   if (!k.locked) fr = std::clamp(fr, -k.mu_rolling_limit, k.mu_rolling_limit);
   // Per unit normal force, of order mu: no overflow for hypot to guard against.
   const double mag = std::sqrt(fr * fr + fl * fl);
-  if (mag > mu_t) {
-    fr *= mu_t / mag;
-    fl *= mu_t / mag;
+  if (mag > k.mu_t) {
+    fr *= k.mu_t / mag;
+    fl *= k.mu_t / mag;
   }
-  k.friction_N = k.fn * (fr * er + fl * k.el);
+  k.friction_N = k.fn * (fr * k.er + fl * k.el);
 
-  k.forces.force_body_N = k.fn * n + k.friction_N;
+  k.forces.force_body_N = k.fn * k.n + k.friction_N;
   k.forces.moment_body_Nm = k.contact_m.cross(k.forces.force_body_N);
-  return true;
 }
 
 GearContact LandingGearLeg::evaluate(const FlightConditions& c, std::span<const double> d) const {
   BodyContact k;
   if (above_highest_ground(c) || !contact_in_body_axes(c, d, k)) return {};
+  add_forces(k);
   const Eigen::Matrix3d T_ned_from_body = c.T_body_from_ned.transpose();
   return {.in_contact = true, .compression_m = k.x, .compression_rate_mps = k.x_dot, .bottomed = k.bottomed,
           .normal_force_N = k.fn, .contact_body_m = k.contact_m,
@@ -228,7 +235,9 @@ ForcesMoments LandingGearLeg::compute_with_state(const FlightConditions& c, std:
   // In flight, nothing, before any work; else the forces alone, without the record's frames.
   if (above_highest_ground(c)) return {};
   BodyContact k;
-  return contact_in_body_axes(c, discrete, k) ? k.forces : ForcesMoments{};
+  if (!contact_in_body_axes(c, discrete, k)) return {};
+  add_forces(k);
+  return k.forces;
 }
 
 void LandingGearLeg::update(const FlightConditions& c, std::span<const double>, std::span<double> d, double) const {
@@ -239,7 +248,7 @@ void LandingGearLeg::update(const FlightConditions& c, std::span<const double>, 
   keep_ground_plane(c, c.T_body_from_ned.transpose() * p_.contact_body_m, d.subspan(kGroundPlane, kGroundPlaneSize));
   BodyContact k;
   if (!contact_in_body_axes(c, d, k) || !(k.fn > 0.0)) return release();
-  const double s0 = k.mu.mu_static / p_.breakaway_m;
+  const double s0 = k.s0_per_m;
   double dr = k.anchor_r_m, dl = k.anchor_l_m;
   bool slipping = k.slipping;
   // A wheel that rolls lets its anchor follow along the rolling direction beyond the rolling and

@@ -138,11 +138,13 @@ class LandingGearLeg final : public ForceModel {
  private:
   /// No terrain, or the unloaded wheel more than 1 m above the terrain's highest point: no contact.
   bool above_highest_ground(const FlightConditions& c) const;
-  /// The contact and its forces in body axes (landing_gear.cpp): the one core of the force path
+  /// The contact in body axes (landing_gear.cpp): the one core of the force path
   /// (compute_with_state), of update() and of the record (evaluate()), for a wheel not above the
   /// highest ground (its callers look first). False: no contact.
   struct BodyContact;
   bool contact_in_body_axes(const FlightConditions& c, std::span<const double> discrete, BodyContact& k) const;
+  /// The tyre's friction and the leg's force and moment of a contact (update() needs neither).
+  void add_forces(BodyContact& k) const;
   LandingGearParams p_;
   Eigen::Vector3d strut_unit_body_;  // e_s in body axes, down the strut (a constant of the leg)
   static constexpr int kSurfaces = static_cast<int>(Surface::Water) + 1;
