@@ -413,6 +413,53 @@ TEST(LandingGear, StickingTyreIsHeldByItsAnchorAndBreaksAway) {
   EXPECT_EQ(d[fdm::LandingGearLeg::kSlipping], 0.0);
 }
 
+// Level ground of one surface, dry or wet.
+class SurfaceTerrain final : public fdm::Terrain {
+ public:
+  SurfaceTerrain(fdm::Surface surface, bool wet) : surface_(surface), wet_(wet) {}
+  fdm::TerrainSample at(const fdm::Geodetic&) const override {
+    fdm::TerrainSample s;
+    s.surface = surface_;
+    s.wet = wet_;
+    return s;
+  }
+
+ private:
+  fdm::Surface surface_;
+  bool wet_;
+};
+
+// The tyre grips with the surface's coefficients (tables 2-3, 2-4), dry or wet, unless the leg
+// has its own: a locked wheel sliding sideways at 1 m/s feels mu_kinetic F_N of the ones in use
+// (its bristle asks more: s1 x 1 m/s > mu_k on every surface), and one pushed 2 mm from its anchor
+// at rest mu_static / breakaway x 2 mm x F_N (the bristle's stiffness on that surface; 1e-3 F_N:
+// the NED frame's turn over 2 mm and the strut's rounding, as in the test above).
+TEST(LandingGear, GripIsTheSurfacesOrTheLegsOwn) {
+  fdm::Controls parked;
+  parked.parking_brake = true;
+  for (const fdm::Surface surface : {fdm::Surface::Concrete, fdm::Surface::Tarmac, fdm::Surface::Grass,
+                                     fdm::Surface::Snow, fdm::Surface::Ice})
+    for (const bool wet : {false, true})
+      for (const bool own : {false, true}) {
+        fdm::LandingGearParams p = test_leg();
+        if (own) p.friction = fdm::TyreFriction{0.8, 0.6, 0.02};
+        OneLeg l(p);
+        l.env = environment(std::make_shared<SurfaceTerrain>(surface, wet));
+        const fdm::TyreFriction mu = own ? *p.friction : fdm::surface_friction(surface, wet);
+        const fdm::GearContact sliding = l.leg.evaluate(l.at(-0.05, {0, 1, 0}, parked), no_anchor());
+        ASSERT_TRUE(sliding.in_contact);
+        EXPECT_NEAR(sliding.friction_ned_N.y(), -mu.mu_kinetic * sliding.normal_force_N, 1e-9 * sliding.normal_force_N);
+        std::vector<double> d = no_anchor();
+        l.leg.update(l.at(-0.05, {0, 0, 0}, parked), {}, d, kStep);  // anchored here
+        fdm::InitialConditions ic;
+        ic.position = {0, 2e-3 / 6378137.0, 0.95};
+        const fdm::GearContact pushed =
+            l.leg.evaluate(fdm::flight_conditions(fdm::initial_state(ic, l.env), l.env, parked), d);
+        EXPECT_NEAR(pushed.friction_ned_N.y(), -mu.mu_static / p.breakaway_m * 2e-3 * pushed.normal_force_N,
+                    1e-3 * pushed.normal_force_N);
+      }
+}
+
 TEST(LandingGear, FiniteEverywhereOnAGrid) {
   const OneLeg l(test_leg());
   int contacts_seen = 0;
