@@ -1,4 +1,4 @@
-// A fixed number of RK4 steps of the C172 or the R44, for callgrind: the instruction counts per
+// A fixed number of RK4 steps of the NASA brick, the C172 or the R44, for callgrind: the instruction counts per
 // step in docs/performance.md are the inclusive Ir of fdm::Simulation::step divided by the steps.
 // Google Benchmark cannot fix its iteration count under valgrind; this program can.
 //   valgrind --tool=callgrind --toggle-collect='fdm::Simulation::step*' flightsim_step_profile r44_hover 400
@@ -35,11 +35,13 @@ std::shared_ptr<const fdm::Vehicle> load(const char* name) {
 
 // The same starts as bench_c172.cpp and bench_r44.cpp.
 int run(const char* which, int steps) {
-  if (std::strcmp(which, "c172_cruise") == 0 || std::strcmp(which, "c172_ground") == 0) {
-    const char* file = std::strcmp(which, "c172_cruise") == 0 ? FLIGHTSIM_DATA_DIR "/scenarios/c172/cruise.xml"
-                                                               : FLIGHTSIM_DATA_DIR "/scenarios/c172/runway.xml";
+  const char* file = std::strcmp(which, "c172_cruise") == 0   ? FLIGHTSIM_DATA_DIR "/scenarios/c172/cruise.xml"
+                     : std::strcmp(which, "c172_ground") == 0 ? FLIGHTSIM_DATA_DIR "/scenarios/c172/runway.xml"
+                     : std::strcmp(which, "brick") == 0       ? FLIGHTSIM_DATA_DIR "/scenarios/nasa/atmos_03.xml"
+                                                              : nullptr;
+  if (file != nullptr) {  // BM_Rk4Step's brick, or the C172 as bench_c172.cpp starts it
     const fdm::Scenario sc = fdm::load_scenario(file);
-    fdm::Simulation sim(load("c172"), sc.environment(), sc.initial, sc.step_s);
+    fdm::Simulation sim(fdm::load_vehicle(sc.vehicle_file), sc.environment(), sc.initial, sc.step_s);
     for (int i = 0; i < steps; ++i) sim.step(sc.controls);
     return print_state(which, steps, sim.state());
   }
@@ -62,6 +64,6 @@ int run(const char* which, int steps) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3) return std::fprintf(stderr, "usage: %s c172_cruise|c172_ground|r44_hover|r44_cruise STEPS\n", argv[0]), 2;
+  if (argc != 3) return std::fprintf(stderr, "usage: %s brick|c172_cruise|c172_ground|r44_hover|r44_cruise STEPS\n", argv[0]), 2;
   return run(argv[1], std::atoi(argv[2]));
 }

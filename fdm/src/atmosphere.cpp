@@ -61,13 +61,21 @@ AtmosphereState Atmosphere::at_geometric(double z) const {
   return at_geopotential(geopotential_from_geometric(std::min(z, kMaxGeometricAltitude_m)));
 }
 
-AtmosphereState Atmosphere::at_geopotential(double h) const {
-  h = std::min(h, geopotential_from_geometric(kMaxGeometricAltitude_m));
-  // Layers are few; the last one whose base is below h (the first for h below sea level), found
-  // from the bottom: aircraft fly in the first one or two (a NaN h gives NaN in any layer).
+namespace {
+
+// Layers are few; the last one whose base is below h (the first for h below sea level), found
+// from the bottom: aircraft fly in the first one or two (a NaN h gives NaN in any layer).
+const Layer& layer_at(double h) {
   std::size_t i = 0;
   while (i + 1 < kLayers.size() && h >= kLayers[i + 1].base_geopotential_m) ++i;
-  const Layer& l = kLayers[i];
+  return kLayers[i];
+}
+
+}  // namespace
+
+AtmosphereState Atmosphere::at_geopotential(double h) const {
+  h = std::min(h, geopotential_from_geometric(kMaxGeometricAltitude_m));
+  const Layer& l = layer_at(h);
   const double t_std = l.base_temperature_K + l.lapse_K_per_m * (h - l.base_geopotential_m);
   AtmosphereState s;
   s.temperature_K = t_std + isa_offset_K_;
@@ -78,6 +86,25 @@ AtmosphereState Atmosphere::at_geopotential(double h) const {
       kSutherlandBeta * s.temperature_K * std::sqrt(s.temperature_K) / (s.temperature_K + kSutherlandS);  // (2.43)
   s.kinematic_viscosity_m2_s = s.dynamic_viscosity_Pa_s / s.density_kg_m3;      // (2.44)
   return s;
+}
+
+AtmosphereState Atmosphere::vertical_gradient_at(const AtmosphereState& s, double z) const {
+  // Above 86 km at_geometric holds its values: no gradient.
+  if (!(z < kMaxGeometricAltitude_m)) return AtmosphereState{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  const double r0_over_r = kEarthRadiusForGeopotential_m / (kEarthRadiusForGeopotential_m + z);
+  const double dH_dz = r0_over_r * r0_over_r;  // of (2.37)
+  const Layer& l = layer_at(geopotential_from_geometric(z));
+  const double t = s.temperature_K, t_std = t - isa_offset_K_;  // the pressure follows the standard day
+  AtmosphereState d;
+  d.temperature_K = l.lapse_K_per_m * dH_dz;                             // (2.38)
+  d.pressure_Pa = -kGMR * s.pressure_Pa / t_std * dH_dz;                  // dp/dH of (2.39), (2.40)
+  const double dlnT = d.temperature_K / t;
+  d.density_kg_m3 = s.density_kg_m3 * (d.pressure_Pa / s.pressure_Pa - dlnT);  // (2.41)
+  d.speed_of_sound_mps = 0.5 * s.speed_of_sound_mps * dlnT;                    // (2.42)
+  const double dln_mu = (1.5 - t / (t + kSutherlandS)) * dlnT;                 // (2.43)
+  d.dynamic_viscosity_Pa_s = s.dynamic_viscosity_Pa_s * dln_mu;
+  d.kinematic_viscosity_m2_s = s.kinematic_viscosity_m2_s * (dln_mu - d.density_kg_m3 / s.density_kg_m3);  // (2.44)
+  return d;
 }
 
 double Atmosphere::pressure_altitude_m(double p) {

@@ -5,10 +5,14 @@
 
 namespace fdm {
 
-FlightConditions flight_conditions(const RigidBodyState& s, const Environment& env, const Controls& controls) {
+namespace {
+
+// Everything else follows from the position and the air.
+FlightConditions conditions_at(const RigidBodyState& s, const Environment& env, const Controls& controls,
+                               const GeodeticTrig& position, const AtmosphereState& air) {
   FlightConditions c;
   c.controls = controls;
-  c.position = env.earth.ellipsoid.to_geodetic_trig(s.pos_ecef_m);
+  c.position = position;
   c.pos_ecef_m = s.pos_ecef_m;
   c.terrain = env.terrain.get();
   const Eigen::Matrix3d T_ned_from_ecef = Ellipsoid::dcm_ned_from_ecef(c.position);
@@ -19,11 +23,24 @@ FlightConditions flight_conditions(const RigidBodyState& s, const Environment& e
   c.vel_air_body_mps = s.vel_body_mps - c.T_body_from_ned * c.wind_ned_mps;
   c.omega_air_body_rps = s.omega_body_rps - c.T_ecef_from_body.transpose() * env.earth.omega_ecef_rps();
   c.omega_inertial_body_rps = s.omega_body_rps;
-  c.air = env.atmosphere.at_geometric(c.position.height_m);
+  c.air = air;
   c.tas_mps = c.vel_air_body_mps.norm();
   c.mach = c.tas_mps / c.air.speed_of_sound_mps;
   c.dynamic_pressure_Pa = 0.5 * c.air.density_kg_m3 * c.tas_mps * c.tas_mps;
   return c;
+}
+
+}  // namespace
+
+FlightConditions flight_conditions(const RigidBodyState& s, const Environment& env, const Controls& controls) {
+  const GeodeticTrig position = env.earth.ellipsoid.to_geodetic_trig(s.pos_ecef_m);
+  return conditions_at(s, env, controls, position, env.atmosphere.at_geometric(position.height_m));
+}
+
+FlightConditions flight_conditions(const RigidBodyState& s, const Environment& env, const Controls& controls,
+                                   const StepNeighbourhood& near) {
+  const GeodeticTrig position = near.position_at(s.pos_ecef_m);
+  return conditions_at(s, env, controls, position, near.air_at(position.height_m));
 }
 
 const FlightConditions::LatLon& FlightConditions::lat_lon() const {

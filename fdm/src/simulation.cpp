@@ -94,13 +94,8 @@ RigidBodyDerivative vehicle_derivative(const Vehicle& vehicle, const MassPropert
                                        std::span<const double> discrete) {
   // The components read the surfaces where the flight controls have put them (the pilot's
   // inputs through the gearing, or the actuators' positions among the discrete states).
-  return vehicle_derivative_at_surfaces(vehicle, mass, env, s, vehicle.surface_positions(controls, discrete), discrete);
-}
-
-RigidBodyDerivative vehicle_derivative_at_surfaces(const Vehicle& vehicle, const MassProperties& mass,
-                                                   const Environment& env, const RigidBodyState& s,
-                                                   const Controls& surfaces, std::span<const double> discrete) {
-  return vehicle_derivative_in(vehicle, mass, env, s, flight_conditions(s, env, surfaces), discrete);
+  return vehicle_derivative_in(vehicle, mass, env, s, flight_conditions(s, env, vehicle.surface_positions(controls, discrete)),
+                               discrete);
 }
 
 RigidBodyDerivative vehicle_derivative_in(const Vehicle& vehicle, const MassProperties& mass, const Environment& env,
@@ -117,6 +112,13 @@ RigidBodyDerivative vehicle_derivative_in(const Vehicle& vehicle, const MassProp
 
 RigidBodyDerivative Simulation::derivative(const RigidBodyState& s, const Controls& controls) const {
   return vehicle_derivative(*vehicle_, mass_, env_, s, controls, discrete_);
+}
+
+RigidBodyDerivative Simulation::derivative(const RigidBodyState& s, const Controls& controls,
+                                           const StepNeighbourhood& near) const {
+  return vehicle_derivative_in(*vehicle_, mass_, env_, s,
+                               flight_conditions(s, env_, vehicle_->surface_positions(controls, discrete_), near),
+                               discrete_);
 }
 
 void Simulation::load_fuel() {
@@ -166,15 +168,17 @@ void Simulation::step(const Controls& pilot) {
   // The surfaces hold still during the step (the actuators moved above): their positions are a
   // per-step quantity, computed once here rather than in each of the four derivatives.
   const Controls surfaces = vehicle_->surface_positions(fed(pilot), discrete_);
-  auto f = [&](const RigidBodyState& s) {
-    return vehicle_derivative_at_surfaces(*vehicle_, mass_, env_, s, surfaces, discrete_);
-  };
   // The first stage's conditions are those the last step worked out at the state it ended at,
   // where they are kept: the same numbers, once they carry this step's surfaces.
   if (conditions_at_state_) conditions_at_state_->controls = surfaces;
-  const RigidBodyDerivative k1 =
-      conditions_at_state_ ? vehicle_derivative_in(*vehicle_, mass_, env_, state_, *conditions_at_state_, discrete_)
-                           : f(state_);                              // (2.33)
+  const FlightConditions& start =
+      conditions_at_state_ ? *conditions_at_state_ : conditions_at_state_.emplace(flight_conditions(state_, env_, surfaces));
+  // The later stages find their position and air from the start's (step_neighbourhood.h).
+  const StepNeighbourhood near(start, env_);
+  auto f = [&](const RigidBodyState& s) {
+    return vehicle_derivative_in(*vehicle_, mass_, env_, s, flight_conditions(s, env_, surfaces, near), discrete_);
+  };
+  const RigidBodyDerivative k1 = vehicle_derivative_in(*vehicle_, mass_, env_, state_, start, discrete_);  // (2.33)
   const RigidBodyDerivative k2 = f(advance(state_, k1, 0.5 * h));  // (2.34)
   const RigidBodyDerivative k3 = f(advance(state_, k2, 0.5 * h));  // (2.35)
   const RigidBodyDerivative k4 = f(advance(state_, k3, h));        // (2.36)

@@ -1,7 +1,8 @@
 // What a step computes once instead of in each derivative (docs/performance.md) gives bit for bit
 // what the plain forms give: the step is RK4 (2.32)-(2.36) over the public, pure derivative, and
 // the fuel burn's fuel flow alone is the readings' fuel flow. EXPECT_EQ on doubles: the claim is
-// identity, not closeness.
+// identity, not closeness. (That the later stages' position and air, found near the step's start,
+// are close to the exact ones is test_step_neighbourhood.cpp's claim.)
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -31,7 +32,8 @@ void expect_same_state(const fdm::RigidBodyState& a, const fdm::RigidBodyState& 
   for (Eigen::Index i = 0; i < a.components.size(); ++i) EXPECT_EQ(a.components[i], b.components[i]);
 }
 
-// One step by hand from Simulation::derivative, which works out the surfaces' positions itself.
+// One step by hand from Simulation::derivative, which works out the surfaces' positions itself;
+// the stages after the first near the step's start (step_neighbourhood.h).
 // The scenarios' actuators are at rest (the surfaces at their commands), so the discrete states
 // the derivative reads are the same before and after the step's actuation.
 // The first stage reads the conditions the step before worked out at the state it ended at;
@@ -45,9 +47,10 @@ void expect_step_is_rk4_of_the_derivative(const std::string& name,
   const fdm::RigidBodyState s = sim.state();
   const double h = sim.step_s();
   const auto k1 = sim.derivative(s, sc.controls);
-  const auto k2 = sim.derivative(fdm::advance(s, k1, 0.5 * h), sc.controls);
-  const auto k3 = sim.derivative(fdm::advance(s, k2, 0.5 * h), sc.controls);
-  const auto k4 = sim.derivative(fdm::advance(s, k3, h), sc.controls);
+  const fdm::StepNeighbourhood near(sim.conditions(sc.controls), sim.environment());
+  const auto k2 = sim.derivative(fdm::advance(s, k1, 0.5 * h), sc.controls, near);
+  const auto k3 = sim.derivative(fdm::advance(s, k2, 0.5 * h), sc.controls, near);
+  const auto k4 = sim.derivative(fdm::advance(s, k3, h), sc.controls, near);
   fdm::RigidBodyState by_hand = fdm::advance(s, fdm::rk4_slope(k1, k2, k3, k4), h);
   by_hand.att_ecef.normalize();
   sim.step(sc.controls);

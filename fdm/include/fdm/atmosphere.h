@@ -41,6 +41,10 @@ class Atmosphere {
 
   AtmosphereState at_geometric(double z_m) const;
   AtmosphereState at_geopotential(double h_m) const;
+  /// d/dz of each quantity of `s` = at_geometric(z), per metre of geometric height: the layer's
+  /// lapse, the hydrostatic equation and (2.41)-(2.44) differentiated (what an RK4 step's later
+  /// stages need to find their air from the step's start: step_neighbourhood.h). Zero above 86 km.
+  AtmosphereState vertical_gradient_at(const AtmosphereState& s, double z_m) const;
 
   /// Pressure altitude: the geopotential altitude at which the standard day has pressure p
   /// (the inverse of (2.39), (2.40)); what an altimeter set to 1013.25 hPa reads.

@@ -11,6 +11,7 @@
 #include "fdm/geodesy.h"
 #include "fdm/rigid_body.h"
 #include "fdm/rotations.h"
+#include "fdm/step_neighbourhood.h"
 
 namespace fdm {
 
@@ -54,6 +55,9 @@ struct FlightConditions {
 };
 
 FlightConditions flight_conditions(const RigidBodyState& s, const Environment& env, const Controls& controls = {});
+/// The same at a state near a step's start, its position and air from `near` (step_neighbourhood.h).
+FlightConditions flight_conditions(const RigidBodyState& s, const Environment& env, const Controls& controls,
+                                   const StepNeighbourhood& near);
 
 /// The geodetic position of a point `offset_ned_m` from the body origin (a wheel, a wing's
 /// aerodynamic centre), for terrain queries: a local sphere of the mean radius. Against the

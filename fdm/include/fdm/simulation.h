@@ -41,14 +41,11 @@ RigidBodyDerivative vehicle_derivative(const Vehicle& vehicle, const Environment
 RigidBodyDerivative vehicle_derivative(const Vehicle& vehicle, const MassProperties& mass, const Environment& env,
                                        const RigidBodyState& s, const Controls& controls,
                                        std::span<const double> discrete);
-/// The same with the surfaces' positions already worked out (Vehicle::surface_positions of the
-/// inputs and the discrete states): they hold for a step, so a step computes them once.
-RigidBodyDerivative vehicle_derivative_at_surfaces(const Vehicle& vehicle, const MassProperties& mass,
-                                                   const Environment& env, const RigidBodyState& s,
-                                                   const Controls& surfaces, std::span<const double> discrete);
 /// The same with the flight conditions already worked out: `c` must be
-/// flight_conditions(s, env, surfaces) (the conditions at the state a step ended at are its next
-/// step's first-stage conditions, once their surfaces are that step's).
+/// flight_conditions(s, env, surfaces) with the surfaces' positions (Vehicle::surface_positions of
+/// the inputs and the discrete states, which hold for a step), or its form near a step's start.
+/// The conditions at the state a step ended at are its next step's first-stage conditions, once
+/// their surfaces are that step's.
 RigidBodyDerivative vehicle_derivative_in(const Vehicle& vehicle, const MassProperties& mass, const Environment& env,
                                           const RigidBodyState& s, const FlightConditions& c,
                                           std::span<const double> discrete);
@@ -57,7 +54,8 @@ class Simulation {
  public:
   Simulation(std::shared_ptr<const Vehicle> vehicle, Environment env, InitialConditions ic, double step_s);
 
-  /// One RK4 step (2.32)-(2.36) of step_s seconds with the pilot's inputs held for the step.
+  /// One RK4 step (2.32)-(2.36) of step_s seconds with the pilot's inputs held for the step; the
+  /// stages after the first find their position and air near the step's start (step_neighbourhood.h).
   void step(const Controls& controls = {});
   /// Back to the initial conditions at time zero.
   void reset();
@@ -87,6 +85,8 @@ class Simulation {
 
   /// The derivative of the state: a pure function of (state, inputs, vehicle, environment).
   RigidBodyDerivative derivative(const RigidBodyState& s, const Controls& controls = {}) const;
+  /// The same as a step's later stages work it out, near the step's start (step_neighbourhood.h).
+  RigidBodyDerivative derivative(const RigidBodyState& s, const Controls& controls, const StepNeighbourhood& near) const;
 
   double step_s() const { return step_s_; }
   std::uint64_t step_count() const { return step_count_; }
