@@ -159,6 +159,51 @@ TEST(GroundPlane, AWheelRollingAcrossATriangleEdgeFeelsTheExactForceWithinTheBou
   EXPECT_NEAR(leg.evaluate(c1, d).normal_force_N, exact.normal_force_N, 1e-6 * exact.normal_force_N);
 }
 
+// A kept plane serves only points within kGroundPlaneReach_m of where it was taken: a state put
+// 10 m away (a rewind, a set_state) asks the terrain again, in body axes (the gear) as in NED
+// (the half-wing), and within reach the kept plane answers. The ground here steps up 3 cm from
+// 5 m north of the equator on, so the two planes differ by what a test can see.
+TEST(GroundPlane, BeyondItsReachTheTerrainIsAskedAgain) {
+  class Stepped final : public fdm::Terrain {
+   public:
+    fdm::TerrainSample at(const fdm::Geodetic& where) const override {
+      fdm::TerrainSample s;
+      s.elevation_m = where.latitude_rad * 6.37e6 > 5.0 ? 0.03 : 0.0;
+      return s;
+    }
+  };
+  fdm::Environment env;
+  env.terrain = std::make_shared<Stepped>();
+  const auto wheel_in_ground = [&](double north_m) {  // 0.05 m into the low ground, at rest
+    fdm::InitialConditions ic;
+    ic.position = {north_m / 6.37e6, 0.0, 0.95};
+    return fdm::flight_conditions(fdm::initial_state(ic, env), env);
+  };
+  const fdm::LandingGearLeg leg = main_leg();
+  std::vector<double> d = unset();
+  leg.update(wheel_in_ground(0.0), {}, d, kStep_s);  // the low plane kept
+  const std::span<const double> kept(d.data() + fdm::LandingGearLeg::kGroundPlane, fdm::kGroundPlaneSize);
+  ASSERT_TRUE(fdm::ground_plane_kept(kept));
+  const Vector3d wheel_body(0, 0, 1.0), wheel_ned(0, 0, 1.0);  // level: the same vector
+  // 10 m north, on the high ground: asked, 3 cm more compression (1e-6 m: the Earth's curvature
+  // over 10 m, 8e-6 m, does not enter: both answers take the plane under the wheel).
+  const fdm::FlightConditions far = wheel_in_ground(10.0);
+  EXPECT_NEAR(leg.evaluate(far, d).compression_m, 0.08, 1e-6);
+  EXPECT_EQ(leg.evaluate(far, d).compression_m, leg.evaluate(far, unset()).compression_m);
+  EXPECT_NEAR(fdm::ground_under_body(far, wheel_body, kept).height_along_normal_m(wheel_body), -0.08, 1e-6);
+  EXPECT_NEAR(fdm::ground_under(far, wheel_ned, kept).height_along_normal_m(wheel_ned), -0.08, 1e-6);
+  // 1 m north, still on the low ground and within reach: the kept plane (the Earth's curvature
+  // over 1 m, 8e-8 m, is the difference from asking).
+  const fdm::FlightConditions near = wheel_in_ground(1.0);
+  EXPECT_NEAR(leg.evaluate(near, d).compression_m, 0.05, 1e-6);
+  EXPECT_NEAR(fdm::ground_under_body(near, wheel_body, kept).height_along_normal_m(wheel_body), -0.05, 1e-6);
+  // ... and, the plane taken 4 m north, 1.5 m on (past the step, within reach): still the kept
+  // low plane, the error the header bounds (a step is the worst of edges).
+  leg.update(wheel_in_ground(4.0), {}, d, kStep_s);
+  EXPECT_NEAR(leg.evaluate(wheel_in_ground(5.5), d).compression_m, 0.05, 1e-6);
+  EXPECT_NEAR(leg.evaluate(wheel_in_ground(5.5), unset()).compression_m, 0.08, 1e-6);
+}
+
 // Flat ground (the default terrain) goes through the same path: the kept plane is the tangent
 // plane, and the ellipsoid's curvature over a step's travel is d^2 / 2R.
 TEST(GroundPlane, FlatGroundThroughTheKeptPlane) {
