@@ -111,6 +111,16 @@ struct LandingGearLeg::BodyContact {
   ForcesMoments forces;  // about the body origin (add_forces())
 };
 
+Eigen::Vector3d LandingGearLeg::steered_forward_body(double steer_rad) const {
+  // Body x turned by steer_rad about the strut e_s (Rodrigues): the first column of the rotation,
+  // x cos + (e_s x x) sin + e_s (e_s . x)(1 - cos), as Eigen::AngleAxisd's matrix has it (the
+  // same products in the same order, to the bit) without the other two columns.
+  const Eigen::Vector3d& a = strut_unit_body_;
+  const double s = std::sin(steer_rad), c = std::cos(steer_rad);
+  const double c1_ax = (1.0 - c) * a.x();
+  return {c1_ax * a.x() + c, c1_ax * a.y() + s * a.z(), c1_ax * a.z() - s * a.y()};
+}
+
 bool LandingGearLeg::contact_in_body_axes(const FlightConditions& c, std::span<const double> d, BodyContact& k) const {
   // The terrain under the unloaded wheel (the callers have seen that it is not above the highest
   // ground: in flight they stop there, before this).
@@ -152,8 +162,7 @@ bool LandingGearLeg::contact_in_body_axes(const FlightConditions& c, std::span<c
   const double steer = std::clamp(c.controls.yaw, -1.0, 1.0) * p_.max_steer_rad;
   // Straight ahead (most legs, and the nose wheel without pedal), body x itself: the rotation by
   // 0 is the identity, to the bit.
-  const Eigen::Vector3d f =
-      steer == 0.0 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d(Eigen::AngleAxisd(steer, es) * Eigen::Vector3d::UnitX());
+  const Eigen::Vector3d f = steer == 0.0 ? Eigen::Vector3d::UnitX() : steered_forward_body(steer);
   Eigen::Vector3d er = f - f.dot(n) * n;
   const double er_norm = er.norm();
   if (er_norm < 1e-6) {

@@ -145,6 +145,8 @@ class LandingGearLeg final : public ForceModel {
   bool contact_in_body_axes(const FlightConditions& c, std::span<const double> discrete, BodyContact& k) const;
   /// The tyre's friction and the leg's force and moment of a contact (update() needs neither).
   void add_forces(BodyContact& k) const;
+  /// The wheel's rolling direction in body axes, steered by steer_rad about the strut.
+  Eigen::Vector3d steered_forward_body(double steer_rad) const;
   LandingGearParams p_;
   Eigen::Vector3d strut_unit_body_;  // e_s in body axes, down the strut (a constant of the leg)
   static constexpr int kSurfaces = static_cast<int>(Surface::Water) + 1;
