@@ -21,7 +21,7 @@ FlightConditions conditions_at(const RigidBodyState& s, const Environment& env, 
   c.vel_ned_mps = c.T_body_from_ned.transpose() * s.vel_body_mps;
   c.wind_ned_mps = env.wind.wind_ned_mps(c.position.height_m);
   c.vel_air_body_mps = s.vel_body_mps - c.T_body_from_ned * c.wind_ned_mps;
-  c.omega_air_body_rps = s.omega_body_rps - c.T_ecef_from_body.transpose() * env.earth.omega_ecef_rps();
+  c.omega_air_body_rps = s.omega_body_rps - env.earth.omega_body_rps(c.T_ecef_from_body);
   c.omega_inertial_body_rps = s.omega_body_rps;
   c.air = air;
   c.tas_mps = c.vel_air_body_mps.norm();

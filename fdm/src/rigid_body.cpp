@@ -48,7 +48,7 @@ RigidBodyDerivative rigid_body_derivative(const RigidBodyState& s, const Eigen::
 
   const Eigen::Vector3d& v = s.vel_body_mps;
   const Eigen::Vector3d& w = s.omega_body_rps;
-  const Eigen::Vector3d w_ie = T_body_from_ecef * earth.omega_ecef_rps();
+  const Eigen::Vector3d w_ie = earth.omega_body_rps(T_ecef_from_body);
   const Eigen::Vector3d r_body = T_body_from_ecef * s.pos_ecef_m;
   const Eigen::Vector3d& S = mass.first_moment_kgm;
 

@@ -28,6 +28,11 @@ struct EarthModel {
 
   /// Earth's angular velocity relative to inertial space, in ECEF axes.
   Eigen::Vector3d omega_ecef_rps() const { return {0.0, 0.0, rotation_rate_rps}; }
+  /// The same in body axes, T_body_from_ecef omega_ecef: the rotation is about ECEF z, so it is
+  /// the rate times the bottom row of T_ecef_from_body (the full product adds only zeros to it).
+  Eigen::Vector3d omega_body_rps(const Eigen::Matrix3d& T_ecef_from_body) const {
+    return rotation_rate_rps * T_ecef_from_body.row(2).transpose();
+  }
 
   /// Gravitational acceleration (mass attraction only, no centrifugal term) at an ECEF
   /// position: the point mass plus the J2 zonal harmonic (Stevens & Lewis [9] eq. 1.4-15).
