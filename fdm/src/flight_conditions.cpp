@@ -18,6 +18,7 @@ FlightConditions conditions_at(const RigidBodyState& s, const Environment& env, 
   const Eigen::Matrix3d T_ned_from_ecef = Ellipsoid::dcm_ned_from_ecef(c.position);
   c.T_ecef_from_body = s.att_ecef.normalized().toRotationMatrix();
   c.T_body_from_ned = (T_ned_from_ecef * c.T_ecef_from_body).transpose();
+  c.vel_body_mps = s.vel_body_mps;
   c.vel_ned_mps = c.T_body_from_ned.transpose() * s.vel_body_mps;
   c.wind_ned_mps = env.wind.wind_ned_mps(c.position.height_m);
   c.vel_air_body_mps = s.vel_body_mps - c.T_body_from_ned * c.wind_ned_mps;

@@ -144,7 +144,7 @@ bool LandingGearLeg::contact_in_body_axes(const FlightConditions& c, std::span<c
   // The body turns relative to the ground: the unloaded wheel moves at v + omega x r_e, and the
   // strut's direction changes at omega x e_s (a plane fixed to the Earth).
   const Eigen::Vector3d omega = c.omega_air_body_rps;  // relative to the Earth
-  const Eigen::Vector3d vel_body = c.T_body_from_ned * c.vel_ned_mps;
+  const Eigen::Vector3d& vel_body = c.vel_body_mps;
   const Eigen::Vector3d ve = vel_body + omega.cross(re);
   const Eigen::Vector3d es_dot = omega.cross(es);
   k.x = se / n_es;

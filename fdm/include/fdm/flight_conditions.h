@@ -34,6 +34,7 @@ struct FlightConditions {
   double longitude_rad() const { return lat_lon().longitude_rad; }
   Eigen::Matrix3d T_ecef_from_body;       // of the normalized attitude quaternion
   Eigen::Matrix3d T_body_from_ned;
+  Eigen::Vector3d vel_body_mps;           // relative to the Earth: the state's own
   Eigen::Vector3d vel_ned_mps;            // relative to the Earth
   Eigen::Vector3d wind_ned_mps;
   Eigen::Vector3d vel_air_body_mps;       // relative to the air mass
