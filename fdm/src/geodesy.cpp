@@ -26,6 +26,11 @@ Ellipsoid::Ellipsoid(double a, double f)
 
 Ellipsoid Ellipsoid::wgs84() { return Ellipsoid(6378137.0, 1.0 / 298.257223563); }
 
+Ellipsoid::Radii Ellipsoid::radii_of_curvature(double sin_lat) const {
+  const double chi = std::sqrt(1.0 - e2_ * sin_lat * sin_lat);  // (1.6)
+  return {a_ * one_minus_e2_ / (chi * chi * chi), a_ / chi};
+}
+
 Eigen::Vector3d Ellipsoid::to_ecef(const Geodetic& g) const {
   const double sl = std::sin(g.latitude_rad), cl = std::cos(g.latitude_rad);
   const double chi = std::sqrt(1.0 - e2_ * sl * sl);  // (1.6)

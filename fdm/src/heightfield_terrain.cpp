@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 
+#include "fdm/geodesy.h"
+
 namespace fdm {
 namespace {
 
@@ -109,11 +111,9 @@ HeightfieldParameters default_heightfield_on(std::shared_ptr<const ElevationGrid
 HeightfieldTerrain::HeightfieldTerrain(const HeightfieldParameters& p)
     : p_(p), n_(static_cast<int>(std::lround(2.0 * p.half_extent_m / p.cell_m)) + 1) {
   // WGS-84 meridian (M) and prime-vertical (N) radii at the reference latitude.
-  constexpr double a = 6378137.0, f = 1.0 / 298.257223563, e2 = f * (2.0 - f);
-  const double s = std::sin(p.airfield.reference.latitude_rad);
-  const double w = std::sqrt(1.0 - e2 * s * s);
-  m_per_rad_lat_ = a * (1.0 - e2) / (w * w * w);
-  m_per_rad_lon_ = a / w * std::cos(p.airfield.reference.latitude_rad);
+  const Ellipsoid::Radii r = Ellipsoid::wgs84().radii_of_curvature(std::sin(p.airfield.reference.latitude_rad));
+  m_per_rad_lat_ = r.meridian_m;
+  m_per_rad_lon_ = r.prime_vertical_m * std::cos(p.airfield.reference.latitude_rad);
   // The generated lake's surface; a user's model has no water (its lakes are not marked in it).
   water_level_m_ = p.elevation ? -std::numeric_limits<double>::infinity() : p.airfield.reference.height_m - 4.0;
   generate();

@@ -63,11 +63,13 @@ fdm::FlightConditions conditions_at(const Eigen::Vector3d& pos_ecef_m, const fdm
 // The ellipsoid's smallest radius of curvature, the meridian's at the equator, a (1 - e^2).
 constexpr double kMinRadius_m = 6335439.0;
 
-// Points a step's travel away (0.5 m: 100 m/s for 5 ms; 15 m: the NASA check cases' fastest
-// sphere for 0.01 s) in random directions, against Zhu's inversion. The bounds are the header's
-// second-order terms: the height d^2 / 2 M; the trig (d / ((N + h) cos lat))^2 (or exact near a
-// pole); each with Zhu's own rounding at ECEF coordinates of 6.4e6 m, a few 1e-9 m in height and
-// 1e-15 in the trig, as floor.
+// Points a step's travel away (0.5 m: 100 m/s for 5 ms; 15 m: over three times the NASA check
+// cases' cannonballs, 431 m/s for 0.01 s) in random directions, against Zhu's inversion. The
+// bounds are the header's second-order terms: the height d^2 / 2 M; the trig (d / (M cos lat))^2,
+// which bounds (d / r)^2 with r the distance from the axis, and at most 2e-12 since beyond 1e-6
+// of r the position is found exactly ((d / r)^2 from the longitude, half that from the sines, and
+// the latitude's smaller still); each with Zhu's own rounding at ECEF coordinates of 6.4e6 m, a
+// few 1e-9 m in height and 1e-15 in the trig, as floor.
 TEST(StepNeighbourhood, APositionWithinAStepIsZhusToSecondOrder) {
   const fdm::Environment env;
   const fdm::Ellipsoid& e = env.earth.ellipsoid;
@@ -89,7 +91,7 @@ TEST(StepNeighbourhood, APositionWithinAStepIsZhusToSecondOrder) {
         const fdm::GeodeticTrig got = near.position_at(p), want = e.to_geodetic_trig(p);
         EXPECT_NEAR(got.height_m, want.height_m, d * d / (2.0 * kMinRadius_m) + 5e-9);
         const double angle = d / (kMinRadius_m * std::max(std::cos(g0.latitude_rad), 1e-300));
-        const double trig_tol = std::min(angle * angle, 1.0) + 1e-15;
+        const double trig_tol = std::min(angle * angle, 2e-12) + 1e-15;
         EXPECT_NEAR(got.sin_lat, want.sin_lat, trig_tol);
         EXPECT_NEAR(got.cos_lat, want.cos_lat, trig_tol);
         EXPECT_NEAR(got.sin_lon, want.sin_lon, trig_tol);

@@ -28,6 +28,13 @@ class Ellipsoid {
   double polar_radius_m() const { return b_; }
   double eccentricity_squared() const { return e2_; }
 
+  /// The radii of curvature at a latitude, with chi of (1.6): along the meridian M = a (1 - e^2) /
+  /// chi^3, across it (the prime vertical) N = a / chi.
+  struct Radii {
+    double meridian_m, prime_vertical_m;
+  };
+  Radii radii_of_curvature(double sin_lat) const;
+
   /// Spec (1.5)-(1.9).
   Eigen::Vector3d to_ecef(const Geodetic& g) const;
   /// Zhu's closed form [4], spec (1.10)-(1.27). Exact (no iteration) everywhere except within
