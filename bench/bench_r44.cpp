@@ -1,7 +1,9 @@
 // The Robinson R44 (data/aircraft/r44): one full RK4 step (four evaluations of the main rotor with
 // its inflow iteration and flapping, the tail rotor, the drive with governor and clutch, fuselage,
-// two stabilizers and four skid contacts) plus the once-per-step updates, in hover and in cruise.
-// The helicopter is not stable hands-off: the run is reset every 2 s of flight to stay near trim.
+// two stabilizers and four skid contacts) plus the once-per-step updates, in hover, in cruise, in a
+// 60 kt descent at 2.5 m/s (500 ft/min) and in steady autorotation at 70 kt (throttle closed): the
+// last two solve the inflow on its descent path (mu_z > 0). The helicopter is not stable hands-off:
+// the run is reset every 2 s of flight to stay near trim.
 // Then the main rotor's evaluation and its inflow solution alone, in the conditions of that cruise:
 // their times against their instruction counts show how far the rotor is bound by latency. Last,
 // both rotors one after the other and with their inflows solved together (RotorSystem's way), each
@@ -28,13 +30,10 @@ std::shared_ptr<const fdm::Vehicle> r44() {
   return v;
 }
 
-void step_trimmed(benchmark::State& state, double tas_mps) {
+void step_trimmed(benchmark::State& state, fdm::TrimTarget t) {
   fdm::Environment env;
   env.terrain = nullptr;
-  fdm::TrimTarget t;
   t.position.height_m = 300.0;
-  t.tas_mps = tas_mps;
-  t.climb_mps = 0.0;
   const fdm::TrimResult trimmed = fdm::trim(*r44(), env, t);
   if (!trimmed.converged) state.SkipWithError("R44 trim did not converge");
   fdm::Simulation sim(r44(), env, trimmed.initial, 0.005);
@@ -46,11 +45,29 @@ void step_trimmed(benchmark::State& state, double tas_mps) {
   benchmark::DoNotOptimize(sim.state().pos_ecef_m);
 }
 
-void BM_R44_Step_Hover(benchmark::State& state) { step_trimmed(state, 0.0); }
+fdm::TrimTarget flying(double tas_mps, double climb_mps) {
+  fdm::TrimTarget t;
+  t.tas_mps = tas_mps;
+  t.climb_mps = climb_mps;
+  return t;
+}
+
+void BM_R44_Step_Hover(benchmark::State& state) { step_trimmed(state, flying(0.0, 0.0)); }
 BENCHMARK(BM_R44_Step_Hover);
 
-void BM_R44_Step_Cruise(benchmark::State& state) { step_trimmed(state, 100.0 * fdm::units::kt_mps); }
+void BM_R44_Step_Cruise(benchmark::State& state) { step_trimmed(state, flying(100.0 * fdm::units::kt_mps, 0.0)); }
 BENCHMARK(BM_R44_Step_Cruise);
+
+void BM_R44_Step_Descent(benchmark::State& state) { step_trimmed(state, flying(60.0 * fdm::units::kt_mps, -2.5)); }
+BENCHMARK(BM_R44_Step_Descent);
+
+void BM_R44_Step_Autorotation(benchmark::State& state) {
+  fdm::TrimTarget t;  // the climb solved for, at the collective full down (R44Trim.SteadyAutorotationAt70Knots)
+  t.tas_mps = 70.0 * fdm::units::kt_mps;
+  t.throttle = 0.0;
+  step_trimmed(state, t);
+}
+BENCHMARK(BM_R44_Step_Autorotation);
 
 // The flight conditions of 1024 steps of the trimmed 100 kt cruise (reset every 400 steps).
 using CruiseConditions = std::array<fdm::FlightConditions, 1024>;

@@ -45,25 +45,33 @@ int run(const char* which, int steps) {
     for (int i = 0; i < steps; ++i) sim.step(sc.controls);
     return print_state(which, steps, sim.state());
   }
-  const bool hover = std::strcmp(which, "r44_hover") == 0;
-  if (!hover && std::strcmp(which, "r44_cruise") != 0) return std::fprintf(stderr, "unknown case %s\n", which), 2;
+  // The R44 as bench_r44.cpp trims it: hover, 100 kt cruise, 60 kt descent at 2.5 m/s, 70 kt autorotation.
+  fdm::TrimTarget t;
+  t.position.height_m = 300.0;
+  if (std::strcmp(which, "r44_hover") == 0) t.tas_mps = 0.0, t.climb_mps = 0.0;
+  else if (std::strcmp(which, "r44_cruise") == 0) t.tas_mps = 100.0 * fdm::units::kt_mps, t.climb_mps = 0.0;
+  else if (std::strcmp(which, "r44_descent") == 0) t.tas_mps = 60.0 * fdm::units::kt_mps, t.climb_mps = -2.5;
+  else if (std::strcmp(which, "r44_autorotation") == 0) t.tas_mps = 70.0 * fdm::units::kt_mps, t.throttle = 0.0;
+  else return std::fprintf(stderr, "unknown case %s\n", which), 2;
   const auto r44 = load("r44");
   fdm::Environment env;
   env.terrain = nullptr;
-  fdm::TrimTarget t;
-  t.position.height_m = 300.0;
-  t.tas_mps = hover ? 0.0 : 100.0 * fdm::units::kt_mps;
-  t.climb_mps = 0.0;
   const fdm::TrimResult trimmed = fdm::trim(*r44, env, t);
   if (!trimmed.converged) return std::fprintf(stderr, "R44 trim did not converge\n"), 1;
   fdm::Simulation sim(r44, env, trimmed.initial, 0.005);
-  for (int i = 0; i < steps; ++i) sim.step(trimmed.controls);
+  // The descents are reset every 400 steps, as the benchmarks do, to stay on the descent path; hover
+  // and cruise fly on hands-off (their long runs drift: the descending drift in hover).
+  const bool reset = t.climb_mps.value_or(-1.0) < 0.0;
+  for (int i = 0; i < steps; ++i) {
+    if (reset && i > 0 && i % 400 == 0) sim.reset();
+    sim.step(trimmed.controls);
+  }
   return print_state(which, steps, sim.state());
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3) return std::fprintf(stderr, "usage: %s brick|c172_cruise|c172_ground|r44_hover|r44_cruise STEPS\n", argv[0]), 2;
+  if (argc != 3) return std::fprintf(stderr, "usage: %s brick|c172_cruise|c172_ground|r44_hover|r44_cruise|r44_descent|r44_autorotation STEPS\n", argv[0]), 2;
   return run(argv[1], std::atoi(argv[2]));
 }

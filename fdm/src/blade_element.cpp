@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -96,27 +97,47 @@ namespace {
 // hover and axial climb; then along (mu, l_1 - mu_z) with that first bound l_1 it is within 1e-4 or
 // so of the root in forward flight too. From there one or two Newton steps reach the root (three
 // to five from the cruder sqrt(c0 / 2), c0 / (2 mu); the bench's hover and cruise steps).
+// q's smallest positive root, without cancellation (q2 >= 0 in climb: its only one; q2 < 0: the
+// nearer of two), and no bound (infinity) where q has none.
 double quadratic_bound(double c0, double c1, double mu, double mu_z, double a, double b) {
   const double q1 = 2.0 * (a * mu - b * mu_z) - c1, q2 = 2.0 * b;
-  return 2.0 * c0 / (q1 + std::sqrt(q1 * q1 + 4.0 * q2 * c0));  // q's positive root, without cancellation
+  const double disc = q1 * q1 + 4.0 * q2 * c0;
+  const double den = disc >= 0.0 ? q1 + std::sqrt(disc) : 0.0;
+  return den > 0.0 ? 2.0 * c0 / den : std::numeric_limits<double>::infinity();
 }
 
-// One solution of h(l) = 0 by Newton from the upper bound, as a lane that advances a step at a
-// time: one rotor's solution runs one lane, the two rotors' solution two in one loop.
+// Descent in forward flight where the axial model has no weight (vortex_ring_weight(c0, mu) = 0,
+// so mu >= 2 lambda_h(c0) = sqrt(2 c0)): uniform_inflow is (2.90) alone at every thrust the
+// solution can have (C_T = c0 + c1 l <= c0 for l >= 0, and the weight does not rise as the thrust
+// falls), and the nested problem l = ge uniform_inflow(c0 + c1 l) is h(l) = 0 as in climb, now with
+// mu_z > 0 (in ge-scaled form, c1 standing for ge c1).
+// A bracket and uniqueness: h(0) = -c0 < 0; at L = c0 / (2 mu), h(L) >= 2 L mu - c0 - c1 L > 0.
+// h'(l) = 2 (mu^2 + d^2 + l d) / sqrt(mu^2 + d^2) - c1 with d = l - mu_z, and mu^2 + d^2 + l d >=
+// mu^2 - l^2 / 4 (its least value over d), positive for l < 2 mu. L < 2 mu because c0 < 4 mu^2
+// (mu^2 >= 2 c0). So h increases strictly on [0, L]: one root there, and none beyond, since any root
+// has 2 l mu <= 2 l sqrt(mu^2 + d^2) = C_T <= c0, l <= L. h need not be convex (d < 0 in descent):
+// Newton's step is guarded by bisection on the bracket, which the lane keeps. The quadratic bounds
+// hold here too (Cauchy-Schwarz needs no sign of d; where q2 < 0, h >= q = 0 at q's first root, so
+// the root lies at or below it), and min(L, ...) keeps the upper end within [0, L].
+// The upper bound of the root: q's along (mu, -mu_z), then along (mu, l_1 - mu_z); `cap` is L in
+// descent (infinity in climb: no cap).
+double upper_bound(double c0, double c1, double mu, double mu_z, double cap) {
+  const double n = std::sqrt(mu * mu + mu_z * mu_z);
+  const double first = std::min(cap, n > 0.0 ? quadratic_bound(c0, c1, mu, mu_z, mu / n, -mu_z / n)
+                                             : quadratic_bound(c0, c1, mu, mu_z, 0.0, 1.0));
+  const double d1 = first - mu_z, n1 = std::sqrt(mu * mu + d1 * d1);  // climb: d1 > 0; descent: n1 >= mu > 0
+  return std::min(first, quadratic_bound(c0, c1, mu, mu_z, mu / n1, d1 / n1));
+}
+
+// One solution of h(l) = 0 by Newton from an upper bound of the root, as a lane that advances a
+// step at a time: one rotor's solution runs one lane, the two rotors' solution two in one loop.
 struct NewtonLane {
   double c0, c1, mu, mu_z;
   double lo, hi, l;
   bool done = false;
 
-  NewtonLane(double c0_, double c1_, double mu_, double mu_z_) : c0(c0_), c1(c1_), mu(mu_), mu_z(mu_z_) {
-    const double n = std::sqrt(mu * mu + mu_z * mu_z);
-    const double first = n > 0.0 ? quadratic_bound(c0, c1, mu, mu_z, mu / n, -mu_z / n)
-                                 : quadratic_bound(c0, c1, mu, mu_z, 0.0, 1.0);
-    const double d1 = first - mu_z, n1 = std::sqrt(mu * mu + d1 * d1);  // d1 > 0: c0 > 0 here
-    lo = 0.0;
-    hi = std::min(first, quadratic_bound(c0, c1, mu, mu_z, mu / n1, d1 / n1));
-    l = hi;
-  }
+  NewtonLane(double c0_, double c1_, double mu_, double mu_z_, double upper)
+      : c0(c0_), c1(c1_), mu(mu_), mu_z(mu_z_), lo(0.0), hi(upper), l(upper) {}
   void step() {
     const double d = l - mu_z, root = std::sqrt(mu * mu + d * d);
     const double h = 2.0 * l * root - (c0 + c1 * l);
@@ -138,9 +159,9 @@ struct NewtonLane {
 };
 constexpr int kMaxNewtonSteps = 60;
 
-ThrustInflow solved(NewtonLane lane) {
+NewtonLane solved(NewtonLane lane) {
   for (int k = 0; k < kMaxNewtonSteps && !lane.done; ++k) lane.step();
-  return lane.result();
+  return lane;
 }
 
 // In ground effect the inflow is ge times the free-air inflow m of the same thrust: solved in m,
@@ -150,10 +171,14 @@ ThrustInflow from_ground_effect(ThrustInflow t, double ge) {
   return t;
 }
 
-// The regula falsi of solve_thrust_and_inflow for descent (or no positive thrust at zero inflow).
+// The regula falsi of solve_thrust_and_inflow for descent within the vortex ring's reach (or no
+// thrust at zero inflow). Where the axial model is blended into (2.90), each residual's root of
+// (2.90) starts from the last one's (the thrusts converge with the iteration): the same roots, one
+// to three Newton steps each instead of up to six from the bound (uniform_inflow's 4-argument form).
 ThrustInflow solve_in_descent(double c0, double c1, double mu, const BladeInputs& in) {
   const double ge = in.ground_effect;
-  auto residual = [&](double l) { return l - ge * uniform_inflow(c0 + c1 * l, mu, in.mu_z); };
+  double forward_root = 0.0;  // none yet
+  auto residual = [&](double l) { return l - ge * uniform_inflow(c0 + c1 * l, mu, in.mu_z, forward_root); };
   double a = 0.0, fa = residual(a);
   if (fa == 0.0) return {c0, 0.0};
   double z = -fa, fz = residual(z);  // the inflow at lambda_0 = 0: the other end of the bracket
@@ -179,24 +204,44 @@ ThrustInflow solve_in_descent(double c0, double c1, double mu, const BladeInputs
   return {c0 + c1 * l, l};
 }
 
-// The solver's form of one rotor's problem: C_T = c0 + c1 lambda_0 at the held advance ratio.
+// The solver's form of one rotor's problem: C_T = c0 + c1 lambda_0 at the held advance ratio, and
+// the path it takes: Newton on h (climb and level flight, or descent beyond the vortex ring's
+// reach) or the regula falsi on the nested inflow. Negative thrust at zero inflow (c0 < 0, a tail
+// rotor near zero pitch) is solved as its mirror image (induced_velocity.h): with l = -l' and
+// C_T = -C_T', l = ge uniform_inflow(c0 + c1 l, mu, mu_z) reads l' = ge uniform_inflow(-c0 + c1 l',
+// mu, -mu_z), the same problem with c0' = -c0 > 0 and mu_z' = -mu_z; `sign` turns its solution back.
+enum class Path { NewtonClimb, NewtonDescent, Nested };
 struct ThrustProblem {
-  double c0, c1, mu;
-  bool without_descent;
+  double c0, c1, mu, mu_z, sign;
+  Path path;
+  bool by_newton() const { return path != Path::Nested; }
 };
 ThrustProblem thrust_problem(const BladeParameters& b, BladeInputs in) {
   in.lambda_0 = 0.0;
-  const double c0 = thrust_coefficient(b, in);
-  return {c0, thrust_coefficient_slope(b), std::min(in.mu, kMaxMu), in.mu_z <= 0.0 && c0 > 0.0};
+  const double c0 = thrust_coefficient(b, in), mu = std::min(in.mu, kMaxMu), c1 = thrust_coefficient_slope(b);
+  const double sign = c0 < 0.0 ? -1.0 : 1.0, c0_m = sign * c0, mu_z_m = sign * in.mu_z;
+  const Path path = !(c0_m > 0.0)                         ? Path::Nested  // c0 = 0 (l = 0) or not a number
+                    : mu_z_m <= 0.0                       ? Path::NewtonClimb
+                    : vortex_ring_weight(c0_m, mu) == 0.0 ? Path::NewtonDescent
+                                                          : Path::Nested;
+  return path == Path::Nested ? ThrustProblem{c0, c1, mu, in.mu_z, 1.0, path}
+                              : ThrustProblem{c0_m, c1, mu, mu_z_m, sign, path};
 }
 
 NewtonLane lane(const ThrustProblem& p, const BladeInputs& in) {
-  return NewtonLane(p.c0, in.ground_effect * p.c1, p.mu, in.mu_z);
+  const double c1 = in.ground_effect * p.c1;
+  const double cap = p.path == Path::NewtonClimb ? std::numeric_limits<double>::infinity() : p.c0 / (2.0 * p.mu);
+  return NewtonLane(p.c0, c1, p.mu, p.mu_z, upper_bound(p.c0, c1, p.mu, p.mu_z, cap));
+}
+
+// The lane's solution in the rotor's own terms: ground effect, and the mirror turned back.
+ThrustInflow result(const NewtonLane& lane, const ThrustProblem& p, const BladeInputs& in) {
+  const ThrustInflow t = from_ground_effect(lane.result(), in.ground_effect);
+  return {p.sign * t.thrust_coefficient, p.sign * t.lambda_0};
 }
 
 ThrustInflow solve(const ThrustProblem& p, const BladeInputs& in) {
-  return p.without_descent ? from_ground_effect(solved(lane(p, in)), in.ground_effect)
-                           : solve_in_descent(p.c0, p.c1, p.mu, in);
+  return p.by_newton() ? result(solved(lane(p, in)), p, in) : solve_in_descent(p.c0, p.c1, p.mu, in);
 }
 
 }  // namespace
@@ -206,7 +251,7 @@ ThrustInflow solve_thrust_and_inflow(const BladeParameters& b, BladeInputs in) {
 std::array<ThrustInflow, 2> solve_thrust_and_inflow(const BladeParameters& b0, const BladeInputs& in0,
                                                     const BladeParameters& b1, const BladeInputs& in1) {
   const ThrustProblem p0 = thrust_problem(b0, in0), p1 = thrust_problem(b1, in1);
-  if (!(p0.without_descent && p1.without_descent)) return {solve(p0, in0), solve(p1, in1)};
+  if (!(p0.by_newton() && p1.by_newton())) return {solve(p0, in0), solve(p1, in1)};
   // Each lane takes the steps it would alone (at most kMaxNewtonSteps, each stopping at its own
   // test), so each result is its single solution's to the bit.
   NewtonLane l0 = lane(p0, in0), l1 = lane(p1, in1);
@@ -217,7 +262,7 @@ std::array<ThrustInflow, 2> solve_thrust_and_inflow(const BladeParameters& b0, c
   }
   for (int k0 = k; k0 < kMaxNewtonSteps && !l0.done; ++k0) l0.step();  // the lane still going, alone
   for (int k1 = k; k1 < kMaxNewtonSteps && !l1.done; ++k1) l1.step();
-  return {from_ground_effect(l0.result(), in0.ground_effect), from_ground_effect(l1.result(), in1.ground_effect)};
+  return {result(l0, p0, in0), result(l1, p1, in1)};
 }
 
 double ground_effect_factor(double z_over_r, double mu, double lambda_0) {

@@ -60,15 +60,12 @@ double level_flight_inflow(double ct, double mu_x) {
   return disc > 0.0 ? std::sqrt(2.0 * lh2 * lh2 / (disc + m2)) : 0.0;
 }
 
-double forward_flight_inflow(double ct, double mu_x, double mu_z) {
-  if (!(ct > 0.0)) return 0.0;
-  const double lh = std::sqrt(ct / 2.0);
-  // Every root lies below both max(mu_z, 0) + lambda_h (there |lambda - mu_z| >= lambda_h and
-  // lambda >= lambda_h) and C_T / (2 mu_x) (the root is at least mu_x): the residual is
-  // negative at 0 and non-negative at hi, a bracket of the largest root.
-  double lo = 0.0, hi = std::max(mu_z, 0.0) + lh;
-  if (mu_x > 0.0) hi = std::min(hi, ct / (2.0 * mu_x));
-  double lambda = hi;  // from the right: Newton descends monotonically on the convex branch
+namespace {
+
+// Newton on (2.90) from `start` in the bracket [0, hi] of the largest root (below), safeguarded by
+// bisection: at most 60 steps, never NaN.
+double newton_in_bracket(double ct, double mu_x, double mu_z, double lh, double hi, double start) {
+  double lo = 0.0, lambda = start;
   constexpr int kMaxSteps = 60;
   constexpr double kTolerance = 1e-13;
   for (int k = 0; k < kMaxSteps; ++k) {
@@ -83,16 +80,55 @@ double forward_flight_inflow(double ct, double mu_x, double mu_z) {
   return lambda;
 }
 
+// Every root lies below both max(mu_z, 0) + lambda_h (there |lambda - mu_z| >= lambda_h and
+// lambda >= lambda_h) and C_T / (2 mu_x) (the root is at least mu_x): the residual is negative at 0
+// and non-negative at this bound, a bracket of the largest root.
+double root_bound(double ct, double mu_x, double mu_z, double lh) {
+  const double hi = std::max(mu_z, 0.0) + lh;
+  return mu_x > 0.0 ? std::min(hi, ct / (2.0 * mu_x)) : hi;
+}
+
+}  // namespace
+
+double forward_flight_inflow(double ct, double mu_x, double mu_z) {
+  if (!(ct > 0.0)) return 0.0;
+  const double lh = std::sqrt(ct / 2.0), hi = root_bound(ct, mu_x, mu_z, lh);
+  return newton_in_bracket(ct, mu_x, mu_z, lh, hi, hi);  // from the right: Newton descends monotonically on the convex branch
+}
+
+double forward_flight_inflow(double ct, double mu_x, double mu_z, double guess) {
+  if (!(ct > 0.0)) return 0.0;
+  const double lh = std::sqrt(ct / 2.0), hi = root_bound(ct, mu_x, mu_z, lh);
+  // One root: in climb the residual increases for lambda >= 0; in descent with 4 mu_x^2 > C_T every
+  // root is below C_T / (2 mu_x) < 2 mu_x, where the residual's slope 2 (mu_x^2 + d^2 + lambda d) /
+  // sqrt(mu_x^2 + d^2) >= 2 (mu_x^2 - lambda^2 / 4) / sqrt(...) is positive (d = lambda - mu_z). Then
+  // the safeguarded Newton finds it from any start in the bracket.
+  const bool one_root = mu_z <= 0.0 || 4.0 * mu_x * mu_x > ct;
+  const bool inside = guess > 0.0 && guess < hi;
+  return newton_in_bracket(ct, mu_x, mu_z, lh, hi, one_root && inside ? guess : hi);
+}
+
 double uniform_inflow(double ct, double mu_x, double mu_z) {
   if (ct < 0.0) return -uniform_inflow(-ct, mu_x, -mu_z);
   if (!(ct > 0.0)) return 0.0;
   // No vortex ring in climb: (2.90) holds, and is (2.78) at mu_x = 0.
   if (mu_z <= 0.0) return forward_flight_inflow(ct, mu_x, mu_z);
-  const double w = axial_weight(mu_x, hover_inflow(ct));
+  const double w = vortex_ring_weight(ct, mu_x);
   const double axial = w > 0.0 ? axial_regions(level_flight_inflow(ct, mu_x), mu_z) : 0.0;
   if (w >= 1.0) return axial;
   return w * axial + (1.0 - w) * forward_flight_inflow(ct, mu_x, mu_z);
 }
+
+double uniform_inflow(double ct, double mu_x, double mu_z, double& forward_root) {
+  if (!(ct > 0.0) || mu_z <= 0.0) return uniform_inflow(ct, mu_x, mu_z);  // the mirror, or climb (no guess)
+  const double w = vortex_ring_weight(ct, mu_x);
+  const double axial = w > 0.0 ? axial_regions(level_flight_inflow(ct, mu_x), mu_z) : 0.0;
+  if (w >= 1.0) return axial;
+  forward_root = forward_flight_inflow(ct, mu_x, mu_z, forward_root);
+  return w * axial + (1.0 - w) * forward_root;
+}
+
+double vortex_ring_weight(double ct, double mu_x) { return axial_weight(mu_x, hover_inflow(ct)); }
 
 double glauert_lambda_1c(double lambda_0, double mu_x, double mu_z) {
   // (2.92) below chi = pi/2, (2.93) above, by the half-angle identities tan(chi/2) = sin chi / (1 + cos chi)

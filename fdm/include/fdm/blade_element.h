@@ -96,16 +96,21 @@ double ground_effect_factor(double height_over_radius, double mu, double lambda_
 inline constexpr double kGroundEffectReach = 8.0;
 /// The thrust and the uniform inflow that agree with each other: lambda_0 = uniform_inflow(C_T(lambda_0))
 /// (induced_velocity.h), C_T linear in lambda_0. lambda_0 - uniform_inflow(C_T(lambda_0)) increases
-/// strictly (C_T falls as lambda_0 grows), so the root is unique; it is bracketed by 0 and the
-/// inflow at lambda_0 = 0 and found by the Illinois variant of regula falsi (at most 60 steps).
-/// In ground effect the inflow is in.ground_effect times uniform_inflow.
+/// strictly (C_T falls as lambda_0 grows), so the root is unique. Where (2.90) holds alone at every
+/// thrust the solution can have (climb and level flight, and descent beyond the vortex ring's reach:
+/// axial weight 0 at the thrust of zero inflow) the two are one equation, solved by a safeguarded
+/// Newton from an upper bound (blade_element.cpp proves the bracket and the uniqueness); a negative
+/// thrust is solved as its mirror image. Elsewhere (the vortex ring and its blend) the root is
+/// bracketed by 0 and the inflow at lambda_0 = 0 and found by the Illinois variant of regula falsi
+/// (at most 60 steps). The paths agree to their tolerances (1e-14 and 1e-12 in lambda_0), not bit
+/// for bit. In ground effect the inflow is in.ground_effect times uniform_inflow.
 struct ThrustInflow {
   double thrust_coefficient = 0.0;
   double lambda_0 = 0.0;
 };
 ThrustInflow solve_thrust_and_inflow(const BladeParameters& b, BladeInputs in);
 /// Two rotors' solutions at once (a helicopter's main and tail rotor): each is its own call's above
-/// to the bit. Where both are without descent (Newton's case) their iterations run in one loop, a
+/// to the bit. Where both take a Newton path their iterations run in one loop, a
 /// step of each per pass, so that the processor overlaps the two serial chains of square roots
 /// and divisions instead of running one after the other.
 std::array<ThrustInflow, 2> solve_thrust_and_inflow(const BladeParameters& b0, const BladeInputs& in0,

@@ -37,8 +37,21 @@ double axial_inflow(double thrust_coefficient, double mu_z);
 double level_flight_inflow(double thrust_coefficient, double mu_x);
 /// (2.90) alone, C_T >= 0: the largest root of 2 lambda sqrt(mu_x^2 + (mu_z - lambda)^2) = C_T.
 double forward_flight_inflow(double thrust_coefficient, double mu_x, double mu_z);
+/// The same root from `guess` (the root at a nearby thrust, as an iteration on the thrust has it)
+/// instead of from its upper bound, where (2.90) has one root only: in climb (mu_z <= 0) and where
+/// 4 mu_x^2 > C_T (mu_x > lambda_h / sqrt 2, which the blend below always has). Elsewhere, or with
+/// a guess outside the root's bracket, the guess is not used. Equal to the above to the iteration's
+/// tolerance (1e-13 C_T of (2.90)'s residual), not bit for bit.
+double forward_flight_inflow(double thrust_coefficient, double mu_x, double mu_z, double guess);
 /// The uniform inflow for any flight state and thrust (the regions combined as above).
 double uniform_inflow(double thrust_coefficient, double mu_x, double mu_z);
+/// The same in descent with (2.90)'s root started from `forward_root` where the blend needs it, and
+/// `forward_root` set to the root found: for an iteration on the thrust (blade_element.cpp).
+double uniform_inflow(double thrust_coefficient, double mu_x, double mu_z, double& forward_root);
+/// The axial model's weight in descent at this thrust (C_T >= 0) and edgewise speed: 1 up to
+/// 0.75 lambda_h, 0 from 2 lambda_h on. It does not rise as the thrust falls: where it is 0 at
+/// C_T, it is 0 at every smaller thrust, and uniform_inflow is (2.90) alone there.
+double vortex_ring_weight(double thrust_coefficient, double mu_x);
 
 /// Glauert's non-uniform inflow (2.91)-(2.94): lambda_i(r, psi) = lambda_0 + (r/R) lambda_1c cos psi.
 struct GlauertInflow {
