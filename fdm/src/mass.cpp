@@ -1,9 +1,9 @@
 #include "fdm/mass.h"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 #include "fdm/rotations.h"
@@ -76,23 +76,25 @@ MassProperties MassProperties::from_sums(double mass_kg, const Eigen::Vector3d& 
   return from_sums_unchecked(mass_kg, first_moment_kgm, inertia_kgm2);
 }
 
-Eigen::Matrix3d inverse_from_cholesky_factor(const Eigen::Matrix3d& L) {
-  // A = L L^T: solve L Y = 1 down the columns, then L^T A^-1 = Y up them. The operations and their
-  // order are those of Eigen's LLT::solve (each pivot's reciprocal, then the eliminations), so
-  // the result is its bit for bit (tested), without its general blocked solver's set-up, which
-  // costs ten times the arithmetic at 3x3.
-  Eigen::Matrix3d X = Eigen::Matrix3d::Identity();
-  for (int j = 0; j < 3; ++j) {
-    for (int i = 0; i < 3; ++i) {  // forward: L Y = 1
-      X(i, j) *= 1.0 / L(i, i);
-      for (int r = i + 1; r < 3; ++r) X(r, j) -= X(i, j) * L(r, i);
-    }
-    for (int i = 2; i >= 0; --i) {  // back: L^T X = Y
-      double b = 0.0;
-      for (int k = i + 1; k < 3; ++k) b += L(k, i) * X(k, j);
-      X(i, j) = (X(i, j) - b) * (1.0 / L(i, i));
-    }
-  }
+std::optional<Eigen::Matrix3d> symmetric_positive_definite_inverse(const Eigen::Matrix3d& A) {
+  // The adjugate of A = [[a b c] [b d e] [c e f]] over its determinant (Cramer's rule): eighteen
+  // products and one division, where a Cholesky factorisation and its two triangular solves take
+  // three square roots and three divisions in a chain. Its forward error is of the order of
+  // cond(A) eps, as the factorisation's (tested), and an inertia about the centre of mass is well
+  // conditioned (the C172's 3, a long thin body's 1e3).
+  const double a = A(0, 0), b = A(0, 1), c = A(0, 2), d = A(1, 1), e = A(1, 2), f = A(2, 2);
+  const double m00 = d * f - e * e, m01 = c * e - b * f, m02 = b * e - c * d;
+  const double det = a * m00 + b * m01 + c * m02;
+  // Sylvester's criterion: positive definite exactly when the leading principal minors are positive.
+  if (!(a > 0.0 && a * d - b * b > 0.0 && det > 0.0) || !std::isfinite(det)) return std::nullopt;
+  const double r = 1.0 / det;
+  Eigen::Matrix3d X;
+  X(0, 0) = m00 * r;
+  X(1, 1) = (a * f - c * c) * r;
+  X(2, 2) = (a * d - b * b) * r;
+  X(0, 1) = X(1, 0) = m01 * r;  // symmetric by construction
+  X(0, 2) = X(2, 0) = m02 * r;
+  X(1, 2) = X(2, 1) = (b * c - a * e) * r;
   return X;
 }
 
@@ -105,20 +107,21 @@ MassProperties MassProperties::from_sums_unchecked(double mass_kg, const Eigen::
   // M of (2.24) is [[m 1, -[S]x], [[S]x, I_b]]. Its inverse by blocks, with the Schur complement
   // of m 1, I_b + [S]x^2 / m = I_cm (the inertia about the centre of mass, Steiner backwards):
   //   M^-1 = [[1/m + [S]x J [S]x^T / m^2, [S]x J / m], [-J [S]x / m, J]],  J = I_cm^-1.
-  // One 3x3 factorisation instead of a 6x6 one: this runs once per step while fuel burns. M is
-  // positive definite exactly when m > 0 and I_cm is, which the Cholesky factorisation tells.
+  // One 3x3 inverse instead of a 6x6 one: this runs once per step while fuel burns. M is
+  // positive definite exactly when m > 0 and I_cm is.
+  if (!(mass_kg > 0.0)) throw std::invalid_argument("the total mass must be positive");
+  const double per_kg = 1.0 / mass_kg;
   const Eigen::Matrix3d s_cross = skew(first_moment_kgm);
-  const Eigen::Matrix3d inertia_cm = inertia_kgm2 + s_cross * s_cross / mass_kg;
-  const Eigen::LLT<Eigen::Matrix3d> llt(inertia_cm);
-  if (!(mass_kg > 0.0) || llt.info() != Eigen::Success)
-    throw std::invalid_argument("the inertia tensor about the body origin is not positive definite");
-  const Eigen::Matrix3d J = inverse_from_cholesky_factor(llt.matrixL());
-  const Eigen::Matrix3d sj_m = s_cross * J / mass_kg;  // [S]x J / m
+  // [S]x^2 is exactly symmetric in floating point (see inertia_about_origin), so I_cm is too.
+  const Eigen::Matrix3d inertia_cm = inertia_kgm2 + (s_cross * s_cross) * per_kg;
+  const std::optional<Eigen::Matrix3d> J = symmetric_positive_definite_inverse(inertia_cm);
+  if (!J) throw std::invalid_argument("the inertia tensor about the body origin is not positive definite");
+  const Eigen::Matrix3d sj_m = (s_cross * *J) * per_kg;  // [S]x J / m
   auto& inv = p.generalized_mass_inverse;
-  inv.topLeftCorner<3, 3>() = Eigen::Matrix3d::Identity() / mass_kg - sj_m * s_cross / mass_kg;
+  inv.topLeftCorner<3, 3>() = per_kg * Eigen::Matrix3d::Identity() - (sj_m * s_cross) * per_kg;
   inv.topRightCorner<3, 3>() = sj_m;
   inv.bottomLeftCorner<3, 3>() = sj_m.transpose();  // -J [S]x / m: J symmetric, [S]x skew
-  inv.bottomRightCorner<3, 3>() = J;
+  inv.bottomRightCorner<3, 3>() = *J;
   return p;
 }
 

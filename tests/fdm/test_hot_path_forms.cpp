@@ -1,8 +1,7 @@
 // The cheaper forms of the derivative's hot path (docs/performance.md) give bit for bit what the
 // plain forms give: the table search without a branch and its uniform-grid index against
 // std::upper_bound, the angles that a local flow computes on demand, the body's alpha alone
-// against aero_angles and the mass properties' 3x3 inverse from the Cholesky factor against
-// Eigen's LLT::solve. EXPECT_EQ on doubles: the claim is identity, not closeness.
+// against aero_angles. EXPECT_EQ on doubles: the claim is identity, not closeness.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,12 +12,10 @@
 #include <random>
 #include <vector>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "fdm/aero_surface.h"
 #include "fdm/flight_conditions.h"
-#include "fdm/mass.h"
 #include "fdm/rotations.h"
 #include "fdm/table.h"
 
@@ -155,26 +152,6 @@ TEST(HotPathForms, OneSearchForTablesOnTheSameBreakpointsIsEachTablesLookup) {
   }
   // Forced on tables that do not share: the pitch read at the flaps' cell and fraction is wrong.
   EXPECT_NE(t(fdm::AeroAngles{0.3, 0.0}, all).pitch, t(fdm::AeroAngles{0.3, 0.0}).pitch);
-}
-
-// The 3x3 inverse from the Cholesky factor against Eigen's LLT::solve of the identity, which the
-// mass properties used before: random symmetric positive definite matrices over twelve orders of
-// magnitude and badly conditioned ones (a long thin body: one moment 1e-6 of the others).
-TEST(HotPathForms, TheCholeskyInverseIsLltSolve) {
-  std::mt19937 rng(13);
-  std::uniform_real_distribution<double> entry(-1.0, 1.0), log_scale(-6.0, 6.0), thin(1e-6, 1.0);
-  for (int n = 0; n < 20000; ++n) {
-    Eigen::Matrix3d B;
-    for (int i = 0; i < 9; ++i) B(i) = entry(rng);
-    const Eigen::Vector3d moments(1.0, 1.0, n % 2 == 0 ? 1.0 : thin(rng));
-    const Eigen::Matrix3d A = std::pow(10.0, log_scale(rng)) * (B * moments.asDiagonal() * B.transpose() +
-                                                                1e-9 * Eigen::Matrix3d::Identity());
-    const Eigen::LLT<Eigen::Matrix3d> llt(A);
-    ASSERT_EQ(llt.info(), Eigen::Success);
-    const Eigen::Matrix3d eigen = llt.solve(Eigen::Matrix3d::Identity());
-    const Eigen::Matrix3d ours = fdm::inverse_from_cholesky_factor(llt.matrixL());
-    for (int i = 0; i < 9; ++i) ASSERT_EQ(ours(i), eigen(i)) << "matrix " << n << ", entry " << i << "\n" << A;
-  }
 }
 
 }  // namespace

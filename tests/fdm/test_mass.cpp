@@ -1,9 +1,14 @@
 // Mass and inertia (fdm/mass.h), spec 2.7 and the generalized mass matrix (2.24).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -165,6 +170,74 @@ TEST(Mass, BoxOfEightCornerMasses) {
   const MassProperties mc = MassProperties::from_elements(centred);
   EXPECT_LE(max_abs(mc.inertia_kgm2 - I_c), 1e-12 * 600);
   EXPECT_LE(mc.first_moment_kgm.norm(), 1e-13);
+}
+
+}  // namespace
+
+namespace {
+
+// The 3x3 inverse by the adjugate (the mass properties', once per step while fuel burns) against
+// the exact inverse (the same adjugate in long double: 11 more bits, so its own error is 2^-11 of
+// the bounds below): random symmetric positive definite matrices over twelve orders of magnitude,
+// half of them badly conditioned (a long thin body: one moment down to 1e-6 of the others).
+// Each cofactor and the determinant is a difference of products, whose rounding the cancellation
+// amplifies by up to cond(A): the forward error is c cond(A) eps with c of order the operations
+// on the longest path (two products, a difference, the determinant's three terms, the division:
+// about ten; 9.6 was the worst of these 20000). Bound: 16 cond(A) eps. The Cholesky solve that it
+// replaced is backward stable and stays within 1 cond(A) eps (0.91 here): the adjugate gives up a
+// factor of ten in accuracy on ill-conditioned matrices for a third of the cost, and an inertia
+// about the centre of mass has cond <= 1e3 (a long thin body), so 16 cond eps <= 4e-12 relative.
+Eigen::Matrix3d exact_inverse(const Eigen::Matrix3d& A) {
+  using L = long double;
+  const L a = A(0, 0), b = A(0, 1), c = A(0, 2), d = A(1, 1), e = A(1, 2), f = A(2, 2);
+  const L m00 = d * f - e * e, m01 = c * e - b * f, m02 = b * e - c * d;
+  const L det = a * m00 + b * m01 + c * m02;
+  Eigen::Matrix3d X;
+  X << double(m00 / det), double(m01 / det), double(m02 / det), double(m01 / det), double((a * f - c * c) / det),
+      double((b * c - a * e) / det), double(m02 / det), double((b * c - a * e) / det), double((a * d - b * b) / det);
+  return X;
+}
+
+TEST(Mass, TheAdjugateInverseIsAsAccurateAsCholesky) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> entry(-1.0, 1.0), log_scale(-6.0, 6.0), thin(1e-6, 1.0);
+  double worst_ours = 0.0, worst_cholesky = 0.0;  // in units of cond(A) eps
+  for (int n = 0; n < 20000; ++n) {
+    Eigen::Matrix3d B;
+    for (int i = 0; i < 9; ++i) B(i) = entry(rng);
+    const Eigen::Vector3d moments(1.0, 1.0, n % 2 == 0 ? 1.0 : thin(rng));
+    const Eigen::Matrix3d A = std::pow(10.0, log_scale(rng)) * (B * moments.asDiagonal() * B.transpose() +
+                                                                1e-9 * Eigen::Matrix3d::Identity());
+    const Eigen::LLT<Eigen::Matrix3d> llt(A);
+    ASSERT_EQ(llt.info(), Eigen::Success);
+    const std::optional<Eigen::Matrix3d> ours = fdm::symmetric_positive_definite_inverse(A);
+    ASSERT_TRUE(ours.has_value()) << "matrix " << n << "\n" << A;
+    EXPECT_EQ(*ours, ours->transpose());
+    const Eigen::Matrix3d exact = exact_inverse(A);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(A, Eigen::EigenvaluesOnly);
+    const double unit = eig.eigenvalues().maxCoeff() / eig.eigenvalues().minCoeff() * 0x1p-52 * exact.norm();
+    const double ours_error = (*ours - exact).norm() / unit;
+    const double cholesky_error = (llt.solve(Eigen::Matrix3d::Identity()) - exact).norm() / unit;
+    worst_ours = std::max(worst_ours, ours_error);
+    worst_cholesky = std::max(worst_cholesky, cholesky_error);
+    ASSERT_LE(ours_error, 16.0) << "matrix " << n << "\n" << A;
+    ASSERT_LE(cholesky_error, 1.0) << "matrix " << n << "\n" << A;  // the reference's own check
+  }
+  std::printf("worst error in cond(A) eps: adjugate %.3f, Cholesky %.3f\n", worst_ours, worst_cholesky);
+}
+
+TEST(Mass, TheAdjugateInverseRefusesWhatIsNotPositiveDefinite) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Eigen::Matrix3d indefinite, singular, negative, not_a_number;
+  indefinite << 1, 2, 0, 2, 1, 0, 0, 0, 1;  // eigenvalues 3, -1, 1: all minors but the second positive
+  singular << 1, 1, 0, 1, 1, 0, 0, 0, 1;    // a point mass's kind: det 0
+  negative << -1, 0, 0, 0, -1, 0, 0, 0, -1;
+  not_a_number << 1, 0, 0, 0, nan, 0, 0, 0, 1;
+  for (const Eigen::Matrix3d& A : {indefinite, singular, negative, not_a_number})
+    EXPECT_FALSE(fdm::symmetric_positive_definite_inverse(A).has_value()) << A;
+  Eigen::Matrix3d third_minor_negative;  // the first two minors positive, the determinant not
+  third_minor_negative << 2, 0, 3, 0, 2, 0, 3, 0, 2;
+  EXPECT_FALSE(fdm::symmetric_positive_definite_inverse(third_minor_negative).has_value());
 }
 
 }  // namespace

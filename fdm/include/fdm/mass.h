@@ -1,6 +1,7 @@
 #pragma once
 // Mass and inertia (spec 2.7): structural groups with their own inertia, point masses for the
 // variable masses, summed about the body-axis origin with Steiner's theorem (2.210).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,9 +25,9 @@ Eigen::Matrix3d inertia_tensor(double ixx, double iyy, double izz, double ixy, d
 /// Steiner's theorem (2.210): the inertia of an element about the body origin.
 Eigen::Matrix3d inertia_about_origin(const MassElement& e);
 
-/// The inverse of A = L L^T from its Cholesky factor L (lower triangular, as Eigen::LLT's
-/// matrixL()): bit for bit Eigen's LLT::solve of the identity, at a tenth of its cost.
-Eigen::Matrix3d inverse_from_cholesky_factor(const Eigen::Matrix3d& L);
+/// The inverse of a symmetric 3x3 matrix (only its upper triangle is read) if it is positive
+/// definite, else none. Exactly symmetric.
+std::optional<Eigen::Matrix3d> symmetric_positive_definite_inverse(const Eigen::Matrix3d& A);
 
 /// What the equations of motion need of the mass distribution, about the body-axis origin.
 struct MassProperties {
