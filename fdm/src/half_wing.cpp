@@ -65,14 +65,16 @@ bool HalfWing::beyond_ground_effect(const FlightConditions& c) const {
 
 double HalfWing::height_above_ground_m(const FlightConditions& c, std::span<const double> kept) const {
   if (beyond_ground_effect(c)) return std::numeric_limits<double>::infinity();
-  const Eigen::Vector3d r_ned = c.T_body_from_ned.transpose() * d_.aerodynamic_centre_body_m;
+  const Eigen::Vector3d& r_body = d_.aerodynamic_centre_body_m;
   if (!ground_plane_kept(kept)) {  // the terrain asked now, as before planes were kept
-    const Geodetic ac = geodetic_at_offset(c, r_ned);
+    const Geodetic ac = geodetic_at_offset(c, c.T_body_from_ned.transpose() * r_body);
     return ac.height_m - c.terrain->at(ac).elevation_m;
   }
-  // The plane kept at the step's start (ground_plane.h): the height straight above it.
-  const LocalGround g = ground_under(c, r_ned, kept);
-  return g.height_along_normal_m(r_ned) / -g.normal_ned.z();
+  // The plane kept at the step's start (ground_plane.h), turned into body axes as the gear's is
+  // (no NED frame to build): the height straight above it, along the local down in body axes
+  // (T_body_from_ned's last column), is the height along the normal over the normal's down part.
+  const BodyGround g = ground_under_body(c, r_body, kept);
+  return g.height_along_normal_m(r_body) / -g.normal_body.dot(c.T_body_from_ned.col(2));
 }
 
 ForcesMoments HalfWing::compute_with_state(const FlightConditions& c, std::span<const double>,
