@@ -171,45 +171,63 @@ ThrustInflow from_ground_effect(ThrustInflow t, double ge) {
   return t;
 }
 
-// The regula falsi of solve_thrust_and_inflow for descent within the vortex ring's reach (or no
-// thrust at zero inflow). Where the axial model is blended into (2.90), each residual's root of
-// (2.90) starts from the last one's (the thrusts converge with the iteration): the same roots, one
-// to three Newton steps each instead of up to six from the bound (uniform_inflow's 4-argument form).
-ThrustInflow solve_in_descent(double c0, double c1, double mu, const BladeInputs& in) {
-  const double ge = in.ground_effect;
+// The vortex ring and its blend (descent, c0 > 0 after the mirror, below): R(l) = l - ge
+// uniform_inflow(c0 + c1 l) = 0, bracketed by 0 and the inflow at lambda_0 = 0 (R increases, see
+// blade_element.h). Each step is Newton's from the last point, R' = 1 - ge c1 dU/dC_T
+// (descent_inflow), where it lands inside the bracket and at least halves the step before it (so
+// that the bracket shrinks; a kink of the axial pieces or the windmill brake state's corner, where
+// the slope is infinite, would otherwise stall it); else the Illinois variant of regula falsi's. Both
+// keep the bracket, so the iteration converges either way. Where the blend needs (2.90)'s root it
+// starts from the last residual's (the thrusts converge with the iteration).
+ThrustInflow solve_in_descent(double c0, double c1, double mu, double mu_z, double ge) {
   double forward_root = 0.0;  // none yet
-  auto residual = [&](double l) { return l - ge * uniform_inflow(c0 + c1 * l, mu, in.mu_z, forward_root); };
-  double a = 0.0, fa = residual(a);
+  struct Point {
+    double at, value, slope;
+  };
+  auto residual = [&](double l) {
+    const InflowSlope u = descent_inflow(c0 + c1 * l, mu, mu_z, forward_root);
+    return Point{l, l - ge * u.inflow, 1.0 - ge * c1 * u.slope_per_ct};
+  };
+  const Point start = residual(0.0);
+  double a = 0.0, fa = start.value;
   if (fa == 0.0) return {c0, 0.0};
-  double z = -fa, fz = residual(z);  // the inflow at lambda_0 = 0: the other end of the bracket
+  const Point end = residual(-fa);  // the inflow at lambda_0 = 0: the other end of the bracket
+  double z = end.at, fz = end.value;
+  Point last = std::abs(fz) < std::abs(fa) ? end : start;
   int side = 0;
   constexpr int kMaxSteps = 60;
   constexpr double kTolerance = 1e-12;
-  double l = z;
+  double step_before = std::abs(z - a);
   for (int k = 0; k < kMaxSteps && std::abs(z - a) > kTolerance && fz != 0.0; ++k) {
-    l = (a * fz - z * fa) / (fz - fa);
-    const double fl = residual(l);
+    const double newton = last.at - last.value / last.slope;
+    const bool by_newton = std::isfinite(newton) && (newton - a) * (newton - z) < 0.0 &&
+                           2.0 * std::abs(newton - last.at) <= step_before;
+    const double l = by_newton ? newton : (a * fz - z * fa) / (fz - fa);
+    step_before = std::abs(l - last.at);
+    last = residual(l);
+    const double fl = last.value;
     if ((fl > 0.0) == (fz > 0.0)) {
       z = l, fz = fl;
-      if (side == -1) fa /= 2.0;  // Illinois: halve the stale end's value
-      side = -1;
+      if (side == -1 && !by_newton) fa /= 2.0;  // Illinois: halve the stale end's value
+      side = by_newton ? 0 : -1;
     } else {
       a = l, fa = fl;
-      if (side == 1) fz /= 2.0;
-      side = 1;
+      if (side == 1 && !by_newton) fz /= 2.0;
+      side = by_newton ? 0 : 1;
     }
-    if (std::abs(fl) < 1e-15) break;
+    if (std::abs(fl) < 1e-15 || (by_newton && step_before <= 1e-15)) break;
   }
-  l = std::abs(fz) < std::abs(fa) ? z : a;
+  const double l = std::abs(fz) < std::abs(fa) ? z : a;
   return {c0 + c1 * l, l};
 }
 
 // The solver's form of one rotor's problem: C_T = c0 + c1 lambda_0 at the held advance ratio, and
 // the path it takes: Newton on h (climb and level flight, or descent beyond the vortex ring's
-// reach) or the regula falsi on the nested inflow. Negative thrust at zero inflow (c0 < 0, a tail
-// rotor near zero pitch) is solved as its mirror image (induced_velocity.h): with l = -l' and
-// C_T = -C_T', l = ge uniform_inflow(c0 + c1 l, mu, mu_z) reads l' = ge uniform_inflow(-c0 + c1 l',
-// mu, -mu_z), the same problem with c0' = -c0 > 0 and mu_z' = -mu_z; `sign` turns its solution back.
+// reach) or the safeguarded iteration on the nested inflow. Negative thrust at zero inflow (c0 < 0,
+// a tail rotor near zero pitch) is solved as its mirror image on every path: uniform_inflow(C_T,
+// mu, mu_z) = -uniform_inflow(-C_T, mu, -mu_z) exactly for C_T != 0 (induced_velocity.h), so with
+// l = -l' the equation l = ge uniform_inflow(c0 + c1 l, mu, mu_z) is l' = ge uniform_inflow(-c0 +
+// c1 l', mu, -mu_z), the same problem with c0' = -c0 > 0 and mu_z' = -mu_z; `sign` turns it back.
 enum class Path { NewtonClimb, NewtonDescent, Nested };
 struct ThrustProblem {
   double c0, c1, mu, mu_z, sign;
@@ -224,8 +242,7 @@ ThrustProblem thrust_problem(const BladeParameters& b, BladeInputs in) {
                     : mu_z_m <= 0.0                       ? Path::NewtonClimb
                     : vortex_ring_weight(c0_m, mu) == 0.0 ? Path::NewtonDescent
                                                           : Path::Nested;
-  return path == Path::Nested ? ThrustProblem{c0, c1, mu, in.mu_z, 1.0, path}
-                              : ThrustProblem{c0_m, c1, mu, mu_z_m, sign, path};
+  return {c0_m, c1, mu, mu_z_m, sign, path};
 }
 
 NewtonLane lane(const ThrustProblem& p, const BladeInputs& in) {
@@ -234,14 +251,17 @@ NewtonLane lane(const ThrustProblem& p, const BladeInputs& in) {
   return NewtonLane(p.c0, c1, p.mu, p.mu_z, upper_bound(p.c0, c1, p.mu, p.mu_z, cap));
 }
 
-// The lane's solution in the rotor's own terms: ground effect, and the mirror turned back.
-ThrustInflow result(const NewtonLane& lane, const ThrustProblem& p, const BladeInputs& in) {
-  const ThrustInflow t = from_ground_effect(lane.result(), in.ground_effect);
+// A solution in the rotor's own terms: the mirror turned back.
+ThrustInflow unmirrored(const ThrustInflow& t, const ThrustProblem& p) {
   return {p.sign * t.thrust_coefficient, p.sign * t.lambda_0};
+}
+ThrustInflow result(const NewtonLane& lane, const ThrustProblem& p, const BladeInputs& in) {
+  return unmirrored(from_ground_effect(lane.result(), in.ground_effect), p);
 }
 
 ThrustInflow solve(const ThrustProblem& p, const BladeInputs& in) {
-  return p.by_newton() ? result(solved(lane(p, in)), p, in) : solve_in_descent(p.c0, p.c1, p.mu, in);
+  return p.by_newton() ? result(solved(lane(p, in)), p, in)
+                       : unmirrored(solve_in_descent(p.c0, p.c1, p.mu, p.mu_z, in.ground_effect), p);
 }
 
 }  // namespace

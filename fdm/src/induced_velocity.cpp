@@ -22,13 +22,20 @@ Residual momentum_residual(double lambda, double ct, double mu_x, double mu_z) {
 // speed, where (2.90) can have three roots (its largest root folds away at up to 0.64 lambda_h,
 // found by sweeping mu_z from 0 to 10 lambda_h), then a smoothstep down to 0 at kAxialFrom.
 constexpr double kAxialUntil = 0.75, kAxialFrom = 2.0;
-double axial_weight(double mu_x, double lambda_h) {
-  if (!(lambda_h > 0.0)) return 0.0;
+// With its derivative in C_T for an iteration on the thrust: dt / dC_T = -(mu_x / lambda_h^2) /
+// (kAxialFrom - kAxialUntil) / (4 lambda_h), since d lambda_h / dC_T = 1 / (4 lambda_h).
+struct Sloped {
+  double value, slope;
+};
+Sloped axial_weight_and_slope(double mu_x, double lambda_h) {
+  if (!(lambda_h > 0.0)) return {0.0, 0.0};
   const double t = (mu_x / lambda_h - kAxialUntil) / (kAxialFrom - kAxialUntil);
-  if (t <= 0.0) return 1.0;
-  if (t >= 1.0) return 0.0;
-  return 1.0 - t * t * (3.0 - 2.0 * t);
+  if (t <= 0.0) return {1.0, 0.0};
+  if (t >= 1.0) return {0.0, 0.0};
+  const double dt = -mu_x / ((kAxialFrom - kAxialUntil) * 4.0 * lambda_h * lambda_h * lambda_h);
+  return {1.0 - t * t * (3.0 - 2.0 * t), -6.0 * t * (1.0 - t) * dt};
 }
+double axial_weight(double mu_x, double lambda_h) { return axial_weight_and_slope(mu_x, lambda_h).value; }
 
 }  // namespace
 
@@ -36,16 +43,21 @@ double hover_inflow(double ct) { return std::copysign(std::sqrt(std::abs(ct) / 2
 
 namespace {
 
-// The axial regions with `lh` as the inflow of level flight (lambda_h itself in axial flight).
+// The descent's axial regions, mu_z > 0, with `lh` as the inflow of level flight (lambda_h itself in
+// axial flight), and their slopes in lh (infinite at the windmill brake state's corner).
+Sloped axial_descent_regions(double lh, double mu_z) {
+  if (mu_z <= 1.5 * lh) return {lh + mu_z, 1.0};             // (2.80): lh (1 + mu_D / lh)
+  if (mu_z <= 2.0 * lh) return {7.0 * lh - 3.0 * mu_z, 7.0};  // (2.81): lh (7 - 3 mu_D / lh)
+  const double half = mu_z / 2.0;                             // windmill brake (2.79)
+  const double root = std::sqrt(std::max(half * half - lh * lh, 0.0));
+  return {half - root, lh / root};
+}
 double axial_regions(double lh, double mu_z) {
   if (mu_z <= 0.0) {  // climb and hover (2.78), mu_C = -mu_z
     const double half = -mu_z / 2.0;
     return -half + std::sqrt(half * half + lh * lh);
   }
-  if (mu_z <= 1.5 * lh) return lh + mu_z;             // (2.80): lh (1 + mu_D / lh)
-  if (mu_z <= 2.0 * lh) return 7.0 * lh - 3.0 * mu_z;  // (2.81): lh (7 - 3 mu_D / lh)
-  const double half = mu_z / 2.0;                      // windmill brake (2.79)
-  return half - std::sqrt(std::max(half * half - lh * lh, 0.0));
+  return axial_descent_regions(lh, mu_z).value;
 }
 
 }  // namespace
@@ -119,13 +131,23 @@ double uniform_inflow(double ct, double mu_x, double mu_z) {
   return w * axial + (1.0 - w) * forward_flight_inflow(ct, mu_x, mu_z);
 }
 
-double uniform_inflow(double ct, double mu_x, double mu_z, double& forward_root) {
-  if (!(ct > 0.0) || mu_z <= 0.0) return uniform_inflow(ct, mu_x, mu_z);  // the mirror, or climb (no guess)
-  const double w = vortex_ring_weight(ct, mu_x);
-  const double axial = w > 0.0 ? axial_regions(level_flight_inflow(ct, mu_x), mu_z) : 0.0;
-  if (w >= 1.0) return axial;
+InflowSlope descent_inflow(double ct, double mu_x, double mu_z, double& forward_root) {
+  if (!(ct > 0.0) || mu_z <= 0.0) return {uniform_inflow(ct, mu_x, mu_z), std::nan("")};  // no slope here
+  // The value as uniform_inflow's, to the bit but for (2.90)'s start; the slope by the chain rule:
+  // U = w A + (1 - w) F, dU/dC_T = w' (A - F) + w A' + (1 - w) F', with A' = dA/dl_f dl_f/dC_T (l_f^4 +
+  // mu_x^2 l_f^2 = C_T^2 / 4 differentiated) and F' = 1 / (d residual / d lambda) at (2.90)'s root.
+  const Sloped w = axial_weight_and_slope(mu_x, hover_inflow(ct));
+  double axial = 0.0, axial_slope = 0.0;
+  if (w.value > 0.0) {
+    const double lf = level_flight_inflow(ct, mu_x);
+    const Sloped a = axial_descent_regions(lf, mu_z);
+    axial = a.value, axial_slope = a.slope * ct / (4.0 * lf * (2.0 * lf * lf + mu_x * mu_x));
+  }
+  if (w.value >= 1.0) return {axial, axial_slope};
   forward_root = forward_flight_inflow(ct, mu_x, mu_z, forward_root);
-  return w * axial + (1.0 - w) * forward_root;
+  const double forward_slope = 1.0 / momentum_residual(forward_root, ct, mu_x, mu_z).slope;
+  return {w.value * axial + (1.0 - w.value) * forward_root,
+          w.slope * (axial - forward_root) + w.value * axial_slope + (1.0 - w.value) * forward_slope};
 }
 
 double vortex_ring_weight(double ct, double mu_x) { return axial_weight(mu_x, hover_inflow(ct)); }

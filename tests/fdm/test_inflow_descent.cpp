@@ -1,6 +1,7 @@
 // The thrust and inflow in descent (issue 5): where the vortex ring model has no weight, the nested
 // problem lambda_0 = ge uniform_inflow(C_T(lambda_0)) is solved as one equation by Newton (and a
-// negative thrust as its mirror image) instead of a regula falsi around (2.90)'s own iteration.
+// negative thrust as its mirror image) instead of a regula falsi around (2.90)'s own iteration, and
+// in the vortex ring and its blend by Newton's steps on the nested residual where they are safe.
 // Against references written here by plain bisection, over the R44's main and tail rotors in
 // descent: the residual of the coupled equation, the agreement with the nested solution, the
 // continuity where the solver changes its path, and determinism.
@@ -106,9 +107,10 @@ TEST(InflowDescent, SolvesTheCoupledEquationAndAgreesWithTheNestedSolution) {
   // The inflow, on the Newton paths: Newton stops at |h| <= 1e-15 (C_T units) or a bracket of
   // 1e-14, and h's slope is at least 2 mu - c1 > 0.07 there, so lambda_0 is within about 2e-14 of
   // the root; the reference's inner (2.90) iteration stops at 1e-13 C_T of its residual (slope 0.05
-  // or more: 2e-13 of lambda at C_T = 0.1), its bisection at 1e-16: 3e-13 in all. On the regula
-  // falsi (vortex ring, blend): it stops at a bracket of 1e-12, and its inner iterations at the same
-  // 1e-13 C_T: 1.5e-12. A wrong root or region would be off by 1e-4 or more.
+  // or more: 2e-13 of lambda at C_T = 0.1), its bisection at 1e-16: 3e-13 in all. In the vortex
+  // ring and the blend (Newton's and regula falsi's steps on the nested residual): the iteration
+  // stops at a bracket of 1e-12, a residual of 1e-15 or a Newton step of 1e-15, its inner (2.90) at
+  // the same 1e-13 C_T: 1.5e-12. A wrong root or region would be off by 1e-4 or more.
   double worst_newton = 0.0, worst_nested = 0.0, worst_residual = 0.0;
   int newton = 0, points = 0;
   sweep([&](const Rotor& r, BladeInputs in, double) {
@@ -118,7 +120,7 @@ TEST(InflowDescent, SolvesTheCoupledEquationAndAgreesWithTheNestedSolution) {
     const double residual = std::abs(s.lambda_0 - in.ground_effect * uniform_inflow(s.thrust_coefficient, in.mu, in.mu_z));
     EXPECT_LT(error, fast ? 3e-13 : 1.5e-12) << r.name << " theta " << in.theta_0_rad << " mu " << in.mu << " mu_z "
                                              << in.mu_z << " ge " << in.ground_effect;
-    // The regula falsi's own residual is its error times the residual's slope, up to 20 in the
+    // The nested iteration's own residual is its error times the residual's slope, up to 20 in the
     // vortex ring (the axial pieces' slope 7 in lambda_h, d lambda_h / d C_T = 1 / (4 lambda_h)):
     // the Newton paths' only.
     if (fast) {
@@ -131,9 +133,9 @@ TEST(InflowDescent, SolvesTheCoupledEquationAndAgreesWithTheNestedSolution) {
     ++points;
     newton += fast;
   });
-  std::printf("against the nested reference: Newton paths %.2g, regula falsi %.2g; residual (Newton) %.2g; %d of %d by Newton\n",
+  std::printf("against the nested reference: Newton paths %.2g, vortex ring and blend %.2g; residual (Newton paths) %.2g; %d of %d by Newton\n",
               worst_newton, worst_nested, worst_residual, newton, points);
-  EXPECT_GT(newton, points / 3);  // the new path was exercised, not only the regula falsi
+  EXPECT_GT(newton, points / 3);  // the Newton paths were exercised, not only the nested one
 }
 
 TEST(InflowDescent, BeyondTheVortexRingItIsTheRootOfMomentumTheory) {
@@ -177,7 +179,7 @@ TEST(InflowDescent, ContinuousWhereThePathChanges) {
         in.ground_effect = ge;
         const double lh = std::sqrt(std::abs(thrust_coefficient(r.blade, in)) / 2.0);
         if (!(lh > 0.0)) continue;
-        // w = 0 at the thrust at zero inflow: Newton on one side, the regula falsi on the other.
+        // w = 0 at the thrust at zero inflow: Newton on one side, the nested iteration on the other.
         for (double descent : {0.5, 1.5, 3.0}) {
           in.mu_z = descent * lh;
           EXPECT_LT(jump_across(r.blade, in, &BladeInputs::mu, 2.0 * lh, 1e-13), 1e-12) << r.name << " w = 0";
@@ -220,6 +222,28 @@ TEST(InflowDescent, NegativeThrustIsTheMirrorImage) {
       ASSERT_LT(s.thrust_coefficient, 0.0);
       EXPECT_NEAR(s.lambda_0, nested_reference(tail.blade, in), 2e-13) << mu << " " << mu_z;
     }
+}
+
+TEST(InflowDescent, TheDescentInflowIsUniformInflowWithItsSlope) {
+  // Without a start for (2.90) (0: none) descent_inflow's value is uniform_inflow's to the bit; its
+  // slope is the central difference's (step 1e-7 C_T: truncation (1e-7)^2 times the curvature, and
+  // rounding 1e-16 / 1e-7 relative) to 1e-6 relative, away from the axial pieces' kinks (1.5 and 2
+  // l_f, where the difference straddles them: skipped within 1e-4 of them).
+  const double ct = 0.0025, lh = std::sqrt(ct / 2.0);
+  int checked = 0;
+  for (double edgewise : {0.0, 0.5, 0.8, 1.0, 1.4, 1.9})
+    for (double descent : {0.1, 0.5, 1.2, 1.7, 2.5, 4.0}) {
+      const double mu = edgewise * lh, mu_z = descent * lh;
+      double none = 0.0;
+      const InflowSlope u = descent_inflow(ct, mu, mu_z, none);
+      EXPECT_EQ(u.inflow, uniform_inflow(ct, mu, mu_z)) << edgewise << " " << descent;
+      const double lf = level_flight_inflow(ct, mu), h = 1e-7 * ct;
+      if (std::abs(mu_z - 1.5 * lf) < 1e-4 || std::abs(mu_z - 2.0 * lf) < 1e-4) continue;
+      const double difference = (uniform_inflow(ct + h, mu, mu_z) - uniform_inflow(ct - h, mu, mu_z)) / (2.0 * h);
+      EXPECT_NEAR(u.slope_per_ct, difference, 1e-6 * std::abs(difference)) << edgewise << " " << descent;
+      ++checked;
+    }
+  EXPECT_GT(checked, 30);
 }
 
 TEST(InflowDescent, SameInputsSameBits) {

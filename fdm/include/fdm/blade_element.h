@@ -101,9 +101,11 @@ inline constexpr double kGroundEffectReach = 8.0;
 /// axial weight 0 at the thrust of zero inflow) the two are one equation, solved by a safeguarded
 /// Newton from an upper bound (blade_element.cpp proves the bracket and the uniqueness); a negative
 /// thrust is solved as its mirror image. Elsewhere (the vortex ring and its blend) the root is
-/// bracketed by 0 and the inflow at lambda_0 = 0 and found by the Illinois variant of regula falsi
-/// (at most 60 steps). The paths agree to their tolerances (1e-14 and 1e-12 in lambda_0), not bit
-/// for bit. In ground effect the inflow is in.ground_effect times uniform_inflow.
+/// bracketed by 0 and the inflow at lambda_0 = 0 and found by Newton's steps on the nested residual
+/// (with uniform_inflow's slope, descent_inflow) where they stay in the bracket and shrink, the
+/// Illinois variant of regula falsi's otherwise (at most 60 steps). The paths agree to their
+/// tolerances (1e-14 and 1e-12 in lambda_0), not bit for bit. In ground effect the inflow is
+/// in.ground_effect times uniform_inflow.
 struct ThrustInflow {
   double thrust_coefficient = 0.0;
   double lambda_0 = 0.0;

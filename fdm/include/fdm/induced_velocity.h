@@ -45,9 +45,14 @@ double forward_flight_inflow(double thrust_coefficient, double mu_x, double mu_z
 double forward_flight_inflow(double thrust_coefficient, double mu_x, double mu_z, double guess);
 /// The uniform inflow for any flight state and thrust (the regions combined as above).
 double uniform_inflow(double thrust_coefficient, double mu_x, double mu_z);
-/// The same in descent with (2.90)'s root started from `forward_root` where the blend needs it, and
-/// `forward_root` set to the root found: for an iteration on the thrust (blade_element.cpp).
-double uniform_inflow(double thrust_coefficient, double mu_x, double mu_z, double& forward_root);
+/// uniform_inflow in descent with its derivative in C_T, for an iteration on the thrust
+/// (blade_element.cpp): (2.90)'s root started from `forward_root` where the blend needs it, and
+/// `forward_root` set to the root found. Not a number for the slope in climb or at C_T <= 0; infinite
+/// at the windmill brake state's corner (mu_z = 2 l_f).
+struct InflowSlope {
+  double inflow, slope_per_ct;
+};
+InflowSlope descent_inflow(double thrust_coefficient, double mu_x, double mu_z, double& forward_root);
 /// The axial model's weight in descent at this thrust (C_T >= 0) and edgewise speed: 1 up to
 /// 0.75 lambda_h, 0 from 2 lambda_h on. It does not rise as the thrust falls: where it is 0 at
 /// C_T, it is 0 at every smaller thrust, and uniform_inflow is (2.90) alone there.
