@@ -26,7 +26,10 @@ PropellerOutput FixedPitchPropeller::evaluate(double omega_rad_s, double axial_a
 
   const double d = diameter_m_;
   out.advance_ratio = axial_airspeed_mps / (n_rps * d);  // (2.221)
-  const double tip_speed_mps = std::hypot(std::numbers::pi * n_rps * d, axial_airspeed_mps);
+  // Speeds of hundreds of m/s: their squares cannot overflow, so the plain root, not hypot (glibc's
+  // guards against that at several times the cost).
+  const double rotational_mps = std::numbers::pi * n_rps * d;
+  const double tip_speed_mps = std::sqrt(rotational_mps * rotational_mps + axial_airspeed_mps * axial_airspeed_mps);
   out.tip_mach = air.speed_of_sound_mps > 0.0 ? tip_speed_mps / air.speed_of_sound_mps : 0.0;
 
   double ct = ct_(out.advance_ratio);

@@ -46,17 +46,21 @@ Eigen::Matrix3d about_z(double c, double s) {
   t << c, s, 0, -s, c, 0, 0, 0, 1;
   return t;
 }
+// The edgewise speed |(v_x, v_y)| of an air velocity: components of at most hundreds of m/s,
+// whose squares neither overflow nor (above 1e-154 m/s, where the direction means nothing)
+// underflow, so the plain root rather than hypot, which guards against both at several times the cost.
+double edgewise_speed_mps(const Eigen::Vector3d& v) { return std::sqrt(v.x() * v.x() + v.y() * v.y()); }
 }  // namespace
 
 Eigen::Matrix3d wind_from_control(double az) { return about_z(std::cos(az), std::sin(az)); }
 
 Eigen::Matrix3d wind_from_control(const Eigen::Vector3d& v) {
-  const double h = std::hypot(v.x(), v.y());
+  const double h = edgewise_speed_mps(v);
   return h > 0.0 ? about_z(v.x() / h, v.y() / h) : about_z(1.0, 0.0);
 }
 
 Eigen::Matrix3d wind_from_body(const Eigen::Vector3d& v, const Eigen::Matrix3d& m) {
-  const double h = std::hypot(v.x(), v.y());
+  const double h = edgewise_speed_mps(v);
   const double c = h > 0.0 ? v.x() / h : 1.0, s = h > 0.0 ? v.y() / h : 0.0;
   Eigen::Matrix3d t;
   for (int j = 0; j < 3; ++j) {  // about_z(c, s) * m: rows (c, s, 0), (-s, c, 0), (0, 0, 1)
