@@ -97,11 +97,13 @@ namespace {
 // hover and axial climb; then along (mu, l_1 - mu_z) with that first bound l_1 it is within 1e-4 or
 // so of the root in forward flight too. From there one or two Newton steps reach the root (three
 // to five from the cruder sqrt(c0 / 2), c0 / (2 mu); the bench's hover and cruise steps).
-// q's smallest positive root, without cancellation (q2 >= 0 in climb: its only one; q2 < 0: the
-// nearer of two), and no bound (infinity) where q has none.
+// q's smallest positive root, without cancellation: in climb (q2 >= 0) its only one; in descent
+// (`Descent`: q2 may be negative) the nearer of two, and no bound (infinity) where q has none.
+template <bool Descent>
 double quadratic_bound(double c0, double c1, double mu, double mu_z, double a, double b) {
   const double q1 = 2.0 * (a * mu - b * mu_z) - c1, q2 = 2.0 * b;
   const double disc = q1 * q1 + 4.0 * q2 * c0;
+  if constexpr (!Descent) return 2.0 * c0 / (q1 + std::sqrt(disc));
   const double den = disc >= 0.0 ? q1 + std::sqrt(disc) : 0.0;
   return den > 0.0 ? 2.0 * c0 / den : std::numeric_limits<double>::infinity();
 }
@@ -119,14 +121,16 @@ double quadratic_bound(double c0, double c1, double mu, double mu_z, double a, d
 // Newton's step is guarded by bisection on the bracket, which the lane keeps. The quadratic bounds
 // hold here too (Cauchy-Schwarz needs no sign of d; where q2 < 0, h >= q = 0 at q's first root, so
 // the root lies at or below it), and min(L, ...) keeps the upper end within [0, L].
-// The upper bound of the root: q's along (mu, -mu_z), then along (mu, l_1 - mu_z); `cap` is L in
-// descent (infinity in climb: no cap).
-double upper_bound(double c0, double c1, double mu, double mu_z, double cap) {
+// The upper bound of the root: q's along (mu, -mu_z), then along (mu, l_1 - mu_z); in descent
+// within L = c0 / (2 mu) as well.
+template <bool Descent>
+[[gnu::always_inline]] inline double upper_bound(double c0, double c1, double mu, double mu_z) {
   const double n = std::sqrt(mu * mu + mu_z * mu_z);
-  const double first = std::min(cap, n > 0.0 ? quadratic_bound(c0, c1, mu, mu_z, mu / n, -mu_z / n)
-                                             : quadratic_bound(c0, c1, mu, mu_z, 0.0, 1.0));
+  double first = n > 0.0 ? quadratic_bound<Descent>(c0, c1, mu, mu_z, mu / n, -mu_z / n)
+                         : quadratic_bound<Descent>(c0, c1, mu, mu_z, 0.0, 1.0);
+  if constexpr (Descent) first = std::min(c0 / (2.0 * mu), first);
   const double d1 = first - mu_z, n1 = std::sqrt(mu * mu + d1 * d1);  // climb: d1 > 0; descent: n1 >= mu > 0
-  return std::min(first, quadratic_bound(c0, c1, mu, mu_z, mu / n1, d1 / n1));
+  return std::min(first, quadratic_bound<Descent>(c0, c1, mu, mu_z, mu / n1, d1 / n1));
 }
 
 // One solution of h(l) = 0 by Newton from an upper bound of the root, as a lane that advances a
@@ -234,7 +238,7 @@ struct ThrustProblem {
   Path path;
   bool by_newton() const { return path != Path::Nested; }
 };
-ThrustProblem thrust_problem(const BladeParameters& b, BladeInputs in) {
+[[gnu::always_inline]] inline ThrustProblem thrust_problem(const BladeParameters& b, BladeInputs in) {
   in.lambda_0 = 0.0;
   const double c0 = thrust_coefficient(b, in), mu = std::min(in.mu, kMaxMu), c1 = thrust_coefficient_slope(b);
   const double sign = c0 < 0.0 ? -1.0 : 1.0, c0_m = sign * c0, mu_z_m = sign * in.mu_z;
@@ -245,10 +249,11 @@ ThrustProblem thrust_problem(const BladeParameters& b, BladeInputs in) {
   return {c0_m, c1, mu, mu_z_m, sign, path};
 }
 
-NewtonLane lane(const ThrustProblem& p, const BladeInputs& in) {
+[[gnu::always_inline]] inline NewtonLane lane(const ThrustProblem& p, const BladeInputs& in) {
   const double c1 = in.ground_effect * p.c1;
-  const double cap = p.path == Path::NewtonClimb ? std::numeric_limits<double>::infinity() : p.c0 / (2.0 * p.mu);
-  return NewtonLane(p.c0, c1, p.mu, p.mu_z, upper_bound(p.c0, c1, p.mu, p.mu_z, cap));
+  return NewtonLane(p.c0, c1, p.mu, p.mu_z,
+                    p.path == Path::NewtonClimb ? upper_bound<false>(p.c0, c1, p.mu, p.mu_z)
+                                                : upper_bound<true>(p.c0, c1, p.mu, p.mu_z));
 }
 
 // A solution in the rotor's own terms: the mirror turned back.
