@@ -84,10 +84,9 @@ void LandingGearLeg::initialize(std::span<double>, std::span<double> d) const {
 
 bool LandingGearLeg::above_highest_ground(const FlightConditions& c) const {
   if (c.terrain == nullptr) return true;
-  // 1 m covers the Earth's curvature over the leg's length many times over. Only the wheel's
-  // depth below the body origin is needed (the down row of T_ned_from_body).
+  // Only the wheel's depth below the body origin is needed (the down row of T_ned_from_body).
   const double re_down = c.T_body_from_ned.col(2).dot(p_.contact_body_m);
-  return c.position.height_m - re_down > c.terrain->highest_elevation_m() + 1.0;
+  return c.position.height_m - re_down > c.terrain->highest_elevation_m() + kClearance_m;
 }
 
 // The leg works in body axes, where its strut, its wheel's direction and the rates live: the

@@ -40,7 +40,10 @@ Vehicle::Vehicle(std::string name, std::vector<MassElement> mass_elements,
   (void)dry_.properties();
   (void)MassProperties::from_sums(mass_.mass_kg, mass_.first_moment_kgm, mass_.inertia_kgm2);
   for (const auto& m : force_models_) {
-    slices_.push_back({continuous_count_, m->continuous_state_count(), discrete_count_, m->discrete_state_count()});
+    const std::optional<double> reach = m->ground_reach_m();
+    if (reach) ground_reach_m_ = std::max(ground_reach_m_, *reach);
+    slices_.push_back(
+        {continuous_count_, m->continuous_state_count(), discrete_count_, m->discrete_state_count(), reach.has_value()});
     continuous_count_ += m->continuous_state_count();
     discrete_count_ += m->discrete_state_count();
   }
@@ -105,11 +108,20 @@ ForcesMoments Vehicle::forces(const FlightConditions& c, const ComponentStates& 
   const std::size_t models = force_models_.size();
   const std::shared_ptr<const ForceModel>* model = force_models_.data();
   const Slice* slice = slices_.data();
+  // In flight, the wheels and skids are not asked: each would give nothing (ground_reach_m()).
+  const bool clear = clear_of_ground(c);
   ForcesMoments total;
-  for (std::size_t i = 0; i < models; ++i)
+  for (std::size_t i = 0; i < models; ++i) {
+    if (clear && slice[i].ground_contact_only) continue;
     total += model[i]->compute_with_state(c, continuous_of(slice[i], x.data()), discrete_of(slice[i], d.data()),
                                           continuous_of(slice[i], x_dot.data()));
+  }
   return total;
+}
+
+bool Vehicle::clear_of_ground(const FlightConditions& c) const {
+  if (ground_reach_m_ == -std::numeric_limits<double>::infinity()) return false;  // no such model: nothing to skip
+  return c.terrain == nullptr || c.position.height_m - ground_reach_m_ > c.terrain->highest_elevation_m();
 }
 
 void Vehicle::update(const FlightConditions& c, const ComponentStates& x, std::span<double> d, double dt_s) const {

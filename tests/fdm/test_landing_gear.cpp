@@ -71,17 +71,22 @@ fdm::LandingGearParams leg(const Vector3d& contact, double spring_lbf_ft, double
   return p;
 }
 
-// `stroke_m`: every leg's, if set.
-Aircraft tricycle(std::optional<double> stroke_m = std::nullopt) {
+// Nose, left main, right main.
+std::vector<fdm::LandingGearParams> tricycle_legs() {
   fdm::LandingGearParams nose = leg(from_structural(-6.8, 0, -19.5), 1800, 600);
   nose.max_steer_rad = 10.0 * kDeg;
   fdm::LandingGearParams left = leg(from_structural(58.2, -43, -15.5), 5400, 1600);
   left.brake = fdm::BrakeGroup::Left;
   fdm::LandingGearParams right = leg(from_structural(58.2, 43, -15.5), 5400, 1600);
   right.brake = fdm::BrakeGroup::Right;
+  return {nose, left, right};
+}
+
+// `stroke_m`: every leg's, if set.
+Aircraft tricycle(std::optional<double> stroke_m = std::nullopt) {
   Aircraft a;
   std::vector<std::unique_ptr<fdm::ForceModel>> models;
-  for (auto p : {nose, left, right}) {
+  for (auto p : tricycle_legs()) {
     p.stroke_m = stroke_m;
     auto l = std::make_unique<fdm::LandingGearLeg>(p);
     a.legs.push_back(l.get());
@@ -621,6 +626,65 @@ TEST(LandingGear, WithoutAStrokeTheStrutIsTheSpringAndDamperBitForBit) {
   EXPECT_GT(s.pos_ecef_m.norm(), 6e6);
   EXPECT_EQ(s.pos_ecef_m, land(tricycle(0.49)).pos_ecef_m);  // 1 cm short of each strut's length
   EXPECT_EQ(s.vel_body_mps, land(tricycle(0.49)).vel_body_mps);
+}
+
+}  // namespace
+
+namespace {
+
+// A leg asked always: the same leg without its ground reach, so Vehicle::forces never skips it.
+class AlwaysAskedLeg final : public fdm::ForceModel {
+ public:
+  explicit AlwaysAskedLeg(fdm::LandingGearParams p) : leg_(std::move(p)) {}
+  std::size_t discrete_state_count() const override { return leg_.discrete_state_count(); }
+  fdm::ForcesMoments compute_with_state(const fdm::FlightConditions& c, std::span<const double> x,
+                                        std::span<const double> d, std::span<double> x_dot) const override {
+    return leg_.compute_with_state(c, x, d, x_dot);
+  }
+
+ private:
+  fdm::LandingGearLeg leg_;
+};
+
+// Vehicle::forces leaves the wheels out while the body origin is more than their reach above the
+// highest ground (ForceModel::ground_reach_m): what they would have given is nothing, so the
+// vehicle's forces are those of the same vehicle asking every leg, to the bit, at every height
+// from the ground up through the reach and in every attitude (the wheels above, below and beside
+// the origin), with the legs' kept planes and anchors as a step on the ground leaves them.
+TEST(LandingGear, TheVehicleSkipsTheWheelsOnlyWhereTheyGiveNothing) {
+  const Aircraft a = tricycle();
+  std::vector<std::unique_ptr<fdm::ForceModel>> asked;
+  for (const auto& p : tricycle_legs()) asked.push_back(std::make_unique<AlwaysAskedLeg>(p));
+  const fdm::Vehicle reference("tricycle", a.vehicle->mass_elements(), std::move(asked));
+
+  const fdm::Environment env = environment(std::make_shared<fdm::FlatTerrain>(0.0));
+  const double reach_m = a.legs[0]->ground_reach_m().value();
+  ASSERT_GT(reach_m, 1.0);
+  int skipped = 0, touching = 0;
+  for (double h = 0.5; h < 4.0; h += 0.0625) {
+    for (double pitch_deg = -180.0; pitch_deg < 180.0; pitch_deg += 30.0) {
+      for (double roll_deg = -180.0; roll_deg < 180.0; roll_deg += 45.0) {
+        fdm::InitialConditions ic;
+        ic.position.height_m = h;
+        ic.vel_ned_mps = {3.0, 0.5, 0.2};
+        ic.attitude = {roll_deg * kDeg, pitch_deg * kDeg, 0.3};
+        ic.omega_body_rps = {0.1, -0.05, 0.02};
+        fdm::RigidBodyState s = fdm::initial_state(ic, env);
+        std::vector<double> d(a.vehicle->discrete_state_count(), 0.0);
+        const fdm::FlightConditions c = fdm::flight_conditions(s, env, {});
+        a.vehicle->update(c, s.components, d, kStep);  // the planes kept, the anchors set where touching
+        fdm::ComponentStates dot_a, dot_b;
+        const fdm::ForcesMoments fa = a.vehicle->forces(c, s.components, d, dot_a);
+        const fdm::ForcesMoments fb = reference.forces(c, s.components, d, dot_b);
+        ASSERT_EQ(fa.force_body_N, fb.force_body_N) << "h " << h << " pitch " << pitch_deg << " roll " << roll_deg;
+        ASSERT_EQ(fa.moment_body_Nm, fb.moment_body_Nm);
+        if (h > reach_m) ++skipped;
+        if (fb.force_body_N.norm() > 0.0) ++touching;
+      }
+    }
+  }
+  EXPECT_GT(skipped, 0);   // the skip was taken
+  EXPECT_GT(touching, 0);  // and some attitudes below the reach touched the ground
 }
 
 }  // namespace

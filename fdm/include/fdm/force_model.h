@@ -74,6 +74,12 @@ class ForceModel {
     return compute(c);
   }
 
+  /// For a component that acts only where it touches the ground (a wheel, a skid): how far below
+  /// the body origin it can reach in any attitude [m], its own margin included. While the origin
+  /// is higher than that above the highest ground, such a component must give no force and no
+  /// state derivative: Vehicle::forces does not ask it then. None for any other component.
+  virtual std::optional<double> ground_reach_m() const { return std::nullopt; }
+
   /// Once per step, after RK4, at the new state: advances the discrete states (over `dt_s`).
   virtual void update(const FlightConditions& /*c*/, std::span<const double> /*continuous*/,
                       std::span<double> /*discrete*/, double /*dt_s*/) const {}

@@ -132,11 +132,16 @@ class LandingGearLeg final : public ForceModel {
   /// The contact and its forces given the discrete states, its directions in the body origin's NED
   /// frame: the record, for instruments and tests (the force path does not build it). Pure.
   GearContact evaluate(const FlightConditions& c, std::span<const double> discrete) const;
+  /// The unloaded wheel's distance from the body origin and the 1 m of above_highest_ground():
+  /// deeper than the wheel can be below the origin in any attitude.
+  std::optional<double> ground_reach_m() const override { return p_.contact_body_m.norm() + kClearance_m; }
   void read(const FlightConditions& c, std::span<const double> continuous, std::span<const double> discrete,
             ComponentReadings& readings) const override;
 
  private:
-  /// No terrain, or the unloaded wheel more than 1 m above the terrain's highest point: no contact.
+  /// No terrain, or the unloaded wheel more than kClearance_m above the terrain's highest point:
+  /// no contact. The metre covers the Earth's curvature over the leg's length many times over.
+  static constexpr double kClearance_m = 1.0;
   bool above_highest_ground(const FlightConditions& c) const;
   /// The contact in body axes (landing_gear.cpp): the one core of the force path
   /// (compute_with_state), of update() and of the record (evaluate()), for a wheel not above the

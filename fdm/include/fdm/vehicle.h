@@ -1,5 +1,6 @@
 #pragma once
 // A vehicle is data: its mass elements and the force models built from its file.
+#include <limits>
 #include <memory>
 #include <optional>
 #include <span>
@@ -127,8 +128,13 @@ class Vehicle {
   // Where each model's states start in the vehicle's state vectors.
   struct Slice {
     std::size_t continuous_offset, continuous_count, discrete_offset, discrete_count;
+    bool ground_contact_only;  // ForceModel::ground_reach_m(): skipped while clear of the ground
   };
   std::vector<Slice> slices_;
+  // The deepest ground_reach_m() of the models (-inf without any): above the highest ground by
+  // more than it, none of them can touch it.
+  double ground_reach_m_ = -std::numeric_limits<double>::infinity();
+  bool clear_of_ground(const FlightConditions& c) const;
   // A model's slices of the vehicle's state vectors, by pointer and count: what subspan(offset,
   // count) gives, without its dynamic-extent test (the hot loops take them ten times per evaluation).
   template <class T>
