@@ -181,8 +181,10 @@ ThrustInflow from_ground_effect(ThrustInflow t, double ge) {
 // (descent_inflow), where it lands inside the bracket and at least halves the step before it (so
 // that the bracket shrinks; a kink of the axial pieces or the windmill brake state's corner, where
 // the slope is infinite, would otherwise stall it); else the Illinois variant of regula falsi's. Both
-// keep the bracket, so the iteration converges either way. Where the blend needs (2.90)'s root it
-// starts from the last residual's (the thrusts converge with the iteration).
+// keep the bracket, so the iteration converges either way. Newton starts from 0 (its first step
+// inside the bracket is taken as it is), and the far end's residual, of the other sign, is worked
+// out only for a regula falsi step: most solutions never need it. Where the blend needs (2.90)'s
+// root it starts from the last residual's (the thrusts converge with the iteration).
 ThrustInflow solve_in_descent(double c0, double c1, double mu, double mu_z, double ge) {
   double forward_root = 0.0;  // none yet
   struct Point {
@@ -192,25 +194,26 @@ ThrustInflow solve_in_descent(double c0, double c1, double mu, double mu_z, doub
     const InflowSlope u = descent_inflow(c0 + c1 * l, mu, mu_z, forward_root);
     return Point{l, l - ge * u.inflow, 1.0 - ge * c1 * u.slope_per_ct};
   };
-  const Point start = residual(0.0);
-  double a = 0.0, fa = start.value;
+  Point last = residual(0.0);
+  double a = 0.0, fa = last.value;
   if (fa == 0.0) return {c0, 0.0};
-  const Point end = residual(-fa);  // the inflow at lambda_0 = 0: the other end of the bracket
-  double z = end.at, fz = end.value;
-  Point last = std::abs(fz) < std::abs(fa) ? end : start;
+  double z = -fa, fz = std::numeric_limits<double>::quiet_NaN();  // the inflow at lambda_0 = 0: the other end
+  bool z_known = false;
   int side = 0;
   constexpr int kMaxSteps = 60;
   constexpr double kTolerance = 1e-12;
-  double step_before = std::abs(z - a);
+  double step_before = std::numeric_limits<double>::infinity();
   for (int k = 0; k < kMaxSteps && std::abs(z - a) > kTolerance && fz != 0.0; ++k) {
     const double newton = last.at - last.value / last.slope;
     const bool by_newton = std::isfinite(newton) && (newton - a) * (newton - z) < 0.0 &&
                            2.0 * std::abs(newton - last.at) <= step_before;
+    if (!by_newton && !z_known) fz = residual(z).value, z_known = true;
     const double l = by_newton ? newton : (a * fz - z * fa) / (fz - fa);
     step_before = std::abs(l - last.at);
     last = residual(l);
     const double fl = last.value;
-    if ((fl > 0.0) == (fz > 0.0)) {
+    if ((fl > 0.0) != (fa > 0.0)) {  // the far end's side (R(a) and R(z) have opposite signs)
+      z_known = true;
       z = l, fz = fl;
       if (side == -1 && !by_newton) fa /= 2.0;  // Illinois: halve the stale end's value
       side = by_newton ? 0 : -1;
