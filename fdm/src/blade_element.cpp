@@ -113,7 +113,8 @@ double quadratic_bound(double c0, double c1, double mu, double mu_z, double a, d
 // solution can have (C_T = c0 + c1 l <= c0 for l >= 0, and the weight does not rise as the thrust
 // falls), and the nested problem l = ge uniform_inflow(c0 + c1 l) is h(l) = 0 as in climb, now with
 // mu_z > 0 (in ge-scaled form, c1 standing for ge c1).
-// A bracket and uniqueness: h(0) = -c0 < 0; at L = c0 / (2 mu), h(L) >= 2 L mu - c0 - c1 L > 0.
+// A bracket and uniqueness (c1 <= 0, thrust_coefficient_slope): h(0) = -c0 < 0; at L = c0 / (2 mu),
+// h(L) >= 2 L mu - c0 - c1 L = -c1 L >= 0.
 // h'(l) = 2 (mu^2 + d^2 + l d) / sqrt(mu^2 + d^2) - c1 with d = l - mu_z, and mu^2 + d^2 + l d >=
 // mu^2 - l^2 / 4 (its least value over d), positive for l < 2 mu. L < 2 mu because c0 < 4 mu^2
 // (mu^2 >= 2 c0). So h increases strictly on [0, L]: one root there, and none beyond, since any root
