@@ -14,6 +14,7 @@ HalfWing::HalfWing(HalfWingData d) : d_(std::move(d)) {
   const HalfWingData::GroundEffect& g = d_.ground_effect;
   ground_effect_reach_m_ = g.span_m * std::max(g.lift_factor.last_breakpoint(), g.drag_factor.last_breakpoint());
   centre_distance_m_ = d_.aerodynamic_centre_body_m.norm();
+  ground_effect_one_search_ = g.lift_factor.same_breakpoints(g.drag_factor);
   far_factors_ = ground_effect(std::numeric_limits<double>::infinity());
   shared_ = d_.tables.shared_searches();
   flaps_one_search_ = CoefficientTriple::shared(d_.flap_lift, d_.flap_drag, d_.flap_pitch);
@@ -53,6 +54,10 @@ GroundEffectFactors HalfWing::ground_effect(double height_m) const {
   if (g.lift_factor.empty() || !(g.span_m > 0.0)) return {};
   // Below the ground (a wing tip in a crash) the factors stay at their h = 0 values.
   const double h_over_b = std::max(height_m, 0.0) / g.span_m;
+  if (ground_effect_one_search_) {  // one search for both: the same cell, so the same numbers
+    const Breakpoints::Cell cell = g.lift_factor.locate(h_over_b);
+    return {g.lift_factor.at(cell), g.drag_factor.at(cell)};
+  }
   return {g.lift_factor(h_over_b), g.drag_factor.empty() ? 1.0 : g.drag_factor(h_over_b)};
 }
 

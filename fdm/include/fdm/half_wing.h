@@ -91,6 +91,7 @@ class HalfWing final : public ForceModel {
   GroundEffectFactors far_factors_;     // ground_effect(+inf): out of reach, the tables' end values
   AngleTables::SharedSearches shared_;  // of d_.tables
   bool flaps_one_search_ = false;       // the three flap tables share their breakpoints
+  bool ground_effect_one_search_ = false;  // so do the ground effect's two factors
 };
 
 }  // namespace fdm
