@@ -125,15 +125,15 @@ double uniform_inflow(double ct, double mu_x, double mu_z) {
   if (!(ct > 0.0)) return 0.0;
   // No vortex ring in climb: (2.90) holds, and is (2.78) at mu_x = 0.
   if (mu_z <= 0.0) return forward_flight_inflow(ct, mu_x, mu_z);
-  const double w = vortex_ring_weight(ct, mu_x);
-  const double axial = w > 0.0 ? axial_regions(level_flight_inflow(ct, mu_x), mu_z) : 0.0;
-  if (w >= 1.0) return axial;
-  return w * axial + (1.0 - w) * forward_flight_inflow(ct, mu_x, mu_z);
+  // In descent the vortex ring's blend, written once (descent_inflow); with no root to start from,
+  // (2.90)'s is found from its upper bound.
+  double from_bound = 0.0;
+  return descent_inflow(ct, mu_x, mu_z, from_bound).inflow;
 }
 
 InflowSlope descent_inflow(double ct, double mu_x, double mu_z, double& forward_root) {
   if (!(ct > 0.0) || mu_z <= 0.0) return {uniform_inflow(ct, mu_x, mu_z), std::nan("")};  // no slope here
-  // The value as uniform_inflow's, to the bit but for (2.90)'s start; the slope by the chain rule:
+  // The value: the blend of the axial regions and (2.90), U = w A + (1 - w) F; the slope by the chain rule:
   // U = w A + (1 - w) F, dU/dC_T = w' (A - F) + w A' + (1 - w) F', with A' = dA/dl_f dl_f/dC_T (l_f^4 +
   // mu_x^2 l_f^2 = C_T^2 / 4 differentiated) and F' = 1 / (d residual / d lambda) at (2.90)'s root.
   const Sloped w = axial_weight_and_slope(mu_x, hover_inflow(ct));

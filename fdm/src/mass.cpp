@@ -80,8 +80,9 @@ std::optional<Eigen::Matrix3d> symmetric_positive_definite_inverse(const Eigen::
   // The adjugate of A = [[a b c] [b d e] [c e f]] over its determinant (Cramer's rule): eighteen
   // products and one division, where a Cholesky factorisation and its two triangular solves take
   // three square roots and three divisions in a chain. Its forward error is of the order of
-  // cond(A) eps, as the factorisation's (tested), and an inertia about the centre of mass is well
-  // conditioned (the C172's 3, a long thin body's 1e3).
+  // cond(A) eps, as the factorisation's, if with a constant ten times larger (tested), and an
+  // inertia about the centre of mass is well conditioned: the C172's 1.8, the R44's 3.0 (from their
+  // files), a rod thirty times longer than thick about 600.
   const double a = A(0, 0), b = A(0, 1), c = A(0, 2), d = A(1, 1), e = A(1, 2), f = A(2, 2);
   const double m00 = d * f - e * e, m01 = c * e - b * f, m02 = b * e - c * d;
   const double det = a * m00 + b * m01 + c * m02;

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "fdm/instruments.h"
@@ -646,21 +647,45 @@ class AlwaysAskedLeg final : public fdm::ForceModel {
   fdm::LandingGearLeg leg_;
 };
 
+// A ground contact that gives nothing and counts how often it is asked.
+class CountedContact final : public fdm::ForceModel {
+ public:
+  CountedContact(double reach_m, int& asked) : reach_m_(reach_m), asked_(asked) {}
+  std::optional<double> ground_reach_m() const override { return reach_m_; }
+  fdm::ForcesMoments compute(const fdm::FlightConditions&) const override {
+    ++asked_;
+    return {};
+  }
+
+ private:
+  double reach_m_;
+  int& asked_;
+};
+
 // Vehicle::forces leaves the wheels out while the body origin is more than their reach above the
 // highest ground (ForceModel::ground_reach_m): what they would have given is nothing, so the
 // vehicle's forces are those of the same vehicle asking every leg, to the bit, at every height
 // from the ground up through the reach and in every attitude (the wheels above, below and beside
-// the origin), with the legs' kept planes and anchors as a step on the ground leaves them.
+// the origin), with the legs' kept planes and anchors as a step on the ground leaves them. A
+// counted contact of the legs' deepest reach beside them shows the skip taken above that reach
+// and not below it.
 TEST(LandingGear, TheVehicleSkipsTheWheelsOnlyWhereTheyGiveNothing) {
-  const Aircraft a = tricycle();
-  std::vector<std::unique_ptr<fdm::ForceModel>> asked;
-  for (const auto& p : tricycle_legs()) asked.push_back(std::make_unique<AlwaysAskedLeg>(p));
-  const fdm::Vehicle reference("tricycle", a.vehicle->mass_elements(), std::move(asked));
+  double deepest_m = 0.0;
+  for (const auto& p : tricycle_legs()) deepest_m = std::max(deepest_m, fdm::LandingGearLeg(p).ground_reach_m().value());
+  ASSERT_GT(deepest_m, 1.0);
+  int asked = 0;
+  std::vector<std::unique_ptr<fdm::ForceModel>> skipping, asking;
+  for (const auto& p : tricycle_legs()) {
+    skipping.push_back(std::make_unique<fdm::LandingGearLeg>(p));
+    asking.push_back(std::make_unique<AlwaysAskedLeg>(p));
+  }
+  skipping.push_back(std::make_unique<CountedContact>(deepest_m, asked));
+  const std::vector<fdm::MassElement> mass = tricycle().vehicle->mass_elements();
+  const fdm::Vehicle vehicle("tricycle", mass, std::move(skipping));
+  const fdm::Vehicle reference("tricycle", mass, std::move(asking));
 
   const fdm::Environment env = environment(std::make_shared<fdm::FlatTerrain>(0.0));
-  const double reach_m = a.legs[0]->ground_reach_m().value();
-  ASSERT_GT(reach_m, 1.0);
-  int skipped = 0, touching = 0;
+  int touching = 0, above = 0;
   for (double h = 0.5; h < 4.0; h += 0.0625) {
     for (double pitch_deg = -180.0; pitch_deg < 180.0; pitch_deg += 30.0) {
       for (double roll_deg = -180.0; roll_deg < 180.0; roll_deg += 45.0) {
@@ -670,20 +695,28 @@ TEST(LandingGear, TheVehicleSkipsTheWheelsOnlyWhereTheyGiveNothing) {
         ic.attitude = {roll_deg * kDeg, pitch_deg * kDeg, 0.3};
         ic.omega_body_rps = {0.1, -0.05, 0.02};
         fdm::RigidBodyState s = fdm::initial_state(ic, env);
-        std::vector<double> d(a.vehicle->discrete_state_count(), 0.0);
+        std::vector<double> d(vehicle.discrete_state_count(), 0.0);
         const fdm::FlightConditions c = fdm::flight_conditions(s, env, {});
-        a.vehicle->update(c, s.components, d, kStep);  // the planes kept, the anchors set where touching
+        vehicle.update(c, s.components, d, kStep);  // the planes kept, the anchors set where touching
         fdm::ComponentStates dot_a, dot_b;
-        const fdm::ForcesMoments fa = a.vehicle->forces(c, s.components, d, dot_a);
+        const int asked_before = asked;
+        const fdm::ForcesMoments fa = vehicle.forces(c, s.components, d, dot_a);
         const fdm::ForcesMoments fb = reference.forces(c, s.components, d, dot_b);
         ASSERT_EQ(fa.force_body_N, fb.force_body_N) << "h " << h << " pitch " << pitch_deg << " roll " << roll_deg;
         ASSERT_EQ(fa.moment_body_Nm, fb.moment_body_Nm);
-        if (h > reach_m) ++skipped;
+        // The origin's height above the flat ground is h to well under a millimetre here.
+        if (h > deepest_m + 1e-3) {
+          ASSERT_EQ(asked, asked_before) << "asked at h " << h;
+        }
+        if (h < deepest_m - 1e-3) {
+          ASSERT_EQ(asked, asked_before + 1) << "skipped at h " << h;
+        }
+        if (h > deepest_m + 1e-3) ++above;
         if (fb.force_body_N.norm() > 0.0) ++touching;
       }
     }
   }
-  EXPECT_GT(skipped, 0);   // the skip was taken
+  EXPECT_GT(above, 0);     // heights where the skip had to be taken were flown
   EXPECT_GT(touching, 0);  // and some attitudes below the reach touched the ground
 }
 

@@ -185,8 +185,9 @@ namespace {
 // on the longest path (two products, a difference, the determinant's three terms, the division:
 // about ten; 9.6 was the worst of these 20000). Bound: 16 cond(A) eps. The Cholesky solve that it
 // replaced is backward stable and stays within 1 cond(A) eps (0.91 here): the adjugate gives up a
-// factor of ten in accuracy on ill-conditioned matrices for a third of the cost, and an inertia
-// about the centre of mass has cond <= 1e3 (a long thin body), so 16 cond eps <= 4e-12 relative.
+// factor of ten in accuracy on ill-conditioned matrices for a third of the cost. An inertia about
+// the centre of mass is well conditioned (the C172's 1.8, the R44's 3.0; a rod thirty times longer
+// than thick, (2/3) 30^2 = 600): below cond 1e3, 16 cond eps is under 4e-12 relative.
 Eigen::Matrix3d exact_inverse(const Eigen::Matrix3d& A) {
   using L = long double;
   const L a = A(0, 0), b = A(0, 1), c = A(0, 2), d = A(1, 1), e = A(1, 2), f = A(2, 2);
