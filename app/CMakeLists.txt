@@ -15,6 +15,7 @@ endif()
 
 add_executable(flightsim main.cpp)
 target_link_libraries(flightsim PRIVATE flightsim_cli flightsim_options)
+flightsim_link_fdm_optimized(flightsim)
 # The desktop window (gui/window): `flightsim` with a display, `flightsim replay FILE`,
 # `flightsim window ...`. Qt and GLX only: this executable never links OSMesa (platform notes).
 if(TARGET flightsim_window)

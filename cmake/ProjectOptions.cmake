@@ -28,3 +28,9 @@ if(NOT FLIGHTSIM_SANITIZE)
                          $<$<NOT:$<CONFIG:Debug>>:-D_FORTIFY_SOURCE=2>)
   target_link_options(flightsim_options INTERFACE -Wl,-z,relro,-z,now)
 endif()
+
+# The programs that fly: the fdm library is compiled into them at link time in Release builds
+# (fdm/CMakeLists.txt, FLIGHTSIM_LTO); any other program links its ordinary code.
+function(flightsim_link_fdm_optimized target)
+  set_property(TARGET ${target} PROPERTY FLIGHTSIM_LINK_FDM_OPTIMIZED ON)
+endfunction()

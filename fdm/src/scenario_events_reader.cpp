@@ -14,7 +14,8 @@ T lookup(const XmlDocument& doc, const XmlElement& e, const char* attribute,
   std::string expected;
   for (const auto& [name, value] : names) {
     if (given == name) return value;
-    expected += (expected.empty() ? "" : ", ") + std::string(name);
+    if (!expected.empty()) expected += ", ";
+    expected += name;
   }
   doc.fail(e, std::string(attribute) + "= one of " + expected, attribute + std::string("=\"") + given + "\"");
 }
