@@ -60,11 +60,17 @@ ForcesMoments surface_forces(const LocalFlow& flow, const Coefficients& k, doubl
   const Eigen::Vector3d F_a = qS * Eigen::Vector3d(k.drag, k.side, k.lift);                 // (2.53)-(2.55)
   const Eigen::Vector3d M_s = qS * length_m * Eigen::Vector3d(-k.roll, k.pitch, -k.yaw);  // (2.56)-(2.58)
   // (2.59) and (2.60) with the matrices (2.47) and (2.45) written out, see rotations.h.
-  out.force_body_N = Eigen::Vector3d(-ca * cb * F_a.x() - ca * sb * F_a.y() + sa * F_a.z(),
-                                     -sb * F_a.x() + cb * F_a.y(),
-                                     -sa * cb * F_a.x() - sa * sb * F_a.y() - ca * F_a.z());
-  const Eigen::Vector3d M_b(-ca * M_s.x() + sa * M_s.z(), M_s.y(), -sa * M_s.x() - ca * M_s.z());
-  out.moment_body_Nm = M_b + r_body_m.cross(out.force_body_N);
+  const double fx = -ca * cb * F_a.x() - ca * sb * F_a.y() + sa * F_a.z();
+  const double fy = -sb * F_a.x() + cb * F_a.y();
+  const double fz = -sa * cb * F_a.x() - sa * sb * F_a.y() - ca * F_a.z();
+  out.force_body_N = Eigen::Vector3d(fx, fy, fz);
+  // M_b + r x F (2.62), the cross product written out as Eigen's is: through Eigen's, a temporary
+  // on the stack stored as three doubles and loaded back as a pair, which the store buffer
+  // cannot forward (a third of this function's time in `perf annotate`).
+  const double rx = r_body_m.x(), ry = r_body_m.y(), rz = r_body_m.z();
+  out.moment_body_Nm = Eigen::Vector3d((-ca * M_s.x() + sa * M_s.z()) + (ry * fz - rz * fy),
+                                       M_s.y() + (rz * fx - rx * fz),
+                                       (-sa * M_s.x() - ca * M_s.z()) + (rx * fy - ry * fx));
   return out;
 }
 
