@@ -8,8 +8,8 @@ target_compile_options(fdm PRIVATE -fno-math-errno)
 target_compile_definitions(fdm PUBLIC FLIGHTSIM_VERSION="${PROJECT_VERSION}")
 # Link-time optimization in Release builds: a step crosses some forty small functions in twenty
 # files (the surfaces, tables, engine, propeller, rotor, equations of motion), and only the linker
-# sees them all to inline across them: 4-8 % fewer instructions per RK4 step, the same bits
-# (docs/performance.md, "Link-time optimization"). The objects are fat (the intermediate language
+# sees them all to inline across them: 3-10 % fewer instructions per RK4 step, the same bits
+# (docs/performance.md, "Link-time optimization"; Cli.TheShippedProgramFliesTheSameBits...). The objects are fat (the intermediate language
 # and ordinary code): the programs that fly, `flightsim` and the step benchmarks, say so with
 # flightsim_link_fdm_optimized() and have the library compiled again at their link, about 25 s
 # each here; every other program (the tests' twenty) links the ordinary code in a second or two.

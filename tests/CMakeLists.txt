@@ -45,6 +45,9 @@ if(FLIGHTSIM_BUILD_SEQUENTIAL_TESTS)
   add_executable(cli_tests ${CLI_TEST_SOURCES})
   target_link_libraries(cli_tests PRIVATE test_support flightsim_cli flightsim_paths GTest::gtest_main
                         flightsim_options)
+  # The shipped program, to compare its flights with the library's (Cli.TheShippedProgram...).
+  target_compile_definitions(cli_tests PRIVATE FLIGHTSIM_PROGRAM="$<TARGET_FILE:flightsim>")
+  add_dependencies(cli_tests flightsim)
   gtest_discover_tests(cli_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "cli")
 endif()
 

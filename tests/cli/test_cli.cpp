@@ -2,8 +2,10 @@
 // headless commands and their exact CSV headers.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
@@ -157,6 +159,34 @@ TEST(Cli, TrimOfTheR44InAHoverPrintsTheRotorsColumns) {
     EXPECT_TRUE(kv.count(key)) << "no " << key << " in\n" << r.out;
   EXPECT_NEAR(kv["rotor_rpm"], 408.0, 0.5);  // the governor's set point, to its steady error
   EXPECT_GT(kv["main_rotor_power_w"], 5.0 * kv["tail_rotor_power_w"]);
+}
+
+std::string contents(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The program that ships, `flightsim`, has the FDM library link-time optimized into it in Release
+// builds (fdm/CMakeLists.txt, FLIGHTSIM_LTO), where these tests link the library's ordinary code:
+// the two must fly the same bits. The CSV's 17 significant digits give every double back exactly,
+// so equal files mean equal samples, every column of every row. In other builds both are the same
+// code and this holds trivially.
+TEST(Cli, TheShippedProgramFliesTheSameBitsAsTheTestedLibrary) {
+  const auto dir = std::filesystem::temp_directory_path();
+  for (const char* name : {"c172/cruise.xml", "r44/autorotation.xml", "nasa/atmos_03.xml"}) {
+    SCOPED_TRACE(name);
+    const std::string file = (flightsim::test::data_dir() / "scenarios" / name).string();
+    const auto tested = dir / "flightsim_cli_tested.csv", shipped = dir / "flightsim_cli_shipped.csv";
+    ASSERT_EQ(cli({"run", file, "--out", tested.string()}).code, 0);
+    const std::string command = std::string("'") + FLIGHTSIM_PROGRAM + "' run '" + file + "' --out '" +
+                                shipped.string() + "' > /dev/null";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    const std::string a = contents(tested), b = contents(shipped);
+    EXPECT_GT(lines(a).size(), 40u);  // a trajectory, not an empty file: 41 samples or more
+    EXPECT_TRUE(a == b) << "the shipped program's " << name << " differs from the library's";
+    std::filesystem::remove(tested);
+    std::filesystem::remove(shipped);
+  }
 }
 
 TEST(Cli, DemoRunsAndPrintsASummary) {
