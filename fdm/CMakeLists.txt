@@ -12,7 +12,7 @@ target_compile_definitions(fdm PUBLIC FLIGHTSIM_VERSION="${PROJECT_VERSION}")
 # (docs/performance.md, "Link-time optimization"; Cli.TheShippedProgramFliesTheSameBits...). The objects are fat (the intermediate language
 # and ordinary code): the programs that fly, `flightsim` and the step benchmarks, say so with
 # flightsim_link_fdm_optimized() and have the library compiled again at their link, about 25 s
-# each here; every other program (the tests' twenty) links the ordinary code in a second or two.
+# each here; every other program (the tests' twenty-one) links the ordinary code in a second or two.
 # -Werror at that link, as at compile time: the link is where a warning in the library now appears.
 option(FLIGHTSIM_LTO "Link-time optimization of the fdm library into the programs that fly (Release)" ON)
 if(FLIGHTSIM_LTO AND NOT FLIGHTSIM_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
